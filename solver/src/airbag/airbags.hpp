@@ -8,13 +8,14 @@
 
 #include "airbag/pressure_volume_airbag.hpp"
 #include "model/model.hpp"
+#include "model/participant.hpp"
 #include "model/sets.hpp"
 
 namespace rigkit::solver {
 
 class CurveTable;
 
-class Airbags {
+class Airbags : public Participant {
  public:
   // Throws DeckError (every problem at once) for undefined sets, nodes and curves.
   static Airbags build(const Deck& deck, const Model& model, const SetIndex& sets, const CurveTable& curves);
@@ -23,6 +24,10 @@ class Airbags {
   const PressureVolumeAirbag& bag(size_t i) const { return bags_[i]; }
   // Adds every bag's pressure forces at the current coordinates to f.
   void add_forces(Phase phase, double t, const NodalArrays& nodes, double* f);
+  // The cycle: the pressure is a follower load, its work external work.
+  void add_external(Phase phase, double t, const NodalArrays& nodes, double* fext) override {
+    add_forces(phase, t, nodes, fext);
+  }
 
  private:
   std::vector<PressureVolumeAirbag> bags_;

@@ -19,12 +19,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/segments.hpp"
+
 namespace rigkit::solver {
 
-struct SegmentSurface {
-  std::vector<uint32_t> nodes;  // 4 node rows per segment
-  size_t size() const { return nodes.size() / 4; }
-};
 
 // Enclosed volume of the surface at coordinates x (3 per node row).
 double enclosed_volume(const SegmentSurface& s, const double* x);

@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "rigkit/core/deck.hpp"
+#include "model/participant.hpp"
+#include "model/simulation.hpp"
 #include "rigkit/core/resolve.hpp"
 #include "rigkit/solver/nodal_arrays.hpp"
 #include "rigkit/solver/rigid_bodies.hpp"
@@ -39,7 +41,7 @@ struct Joint {
   Location where;
 };
 
-class Joints {
+class Joints : public Participant {
  public:
   // Every *CONSTRAINED_JOINT_SPHERICAL / _REVOLUTE of the deck; DeckError
   // (all problems at once) for other joint types, _FAILURE and bad nodes.
@@ -61,6 +63,10 @@ class Joints {
   double energy() const { return energy_; }
   // Largest distance between the nodes of a pair after the last add_forces().
   double largest_gap() const { return largest_gap_; }
+
+  // The cycle: penalty springs for the coming step, their energy as "joints".
+  void add_step_forces(NodalArrays& nodes, double dt_next) override { add_forces(nodes, dt_next); }
+  void add_energies(Energies& e) const override { e.joints = energy_; }
 
  private:
   std::vector<Joint> joints_;

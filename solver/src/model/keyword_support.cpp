@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <string_view>
 
+#include "contact/contact_definition.hpp"
 #include "model/block_factory.hpp"
 #include "model/deck_records.hpp"
 #include "model/initial_stress.hpp"
@@ -53,9 +54,13 @@ Support keyword_support(const Keyword& kw) {
     return Support::Harmless;
   if (base == "DEFINE_CURVE") return Support::Honoured;
   if (base == "SET_NODE" || base == "SET_PART") return set_options_expandable(*kw.layout) ? Support::Honoured : Support::Refused;
-  // Contact is handled by nobody yet.
-  if (starts_with(base, "CONTACT")) return Support::Skipped;
-  if (base == "CONTROL_CONTACT") return Support::Harmless;  // settings of contacts; without contacts nothing reads them
+  // Contacts (contact/): sliding ones may be skipped on request, ties never.
+  if (base == "CONTACT") {
+    std::string why;
+    if (holds_parts_together(*kw.layout)) return contact_options_supported(*kw.layout, why) ? Support::Honoured : Support::Refused;
+    return Support::Skipped;
+  }
+  if (base == "CONTROL_CONTACT") return Support::Honoured;  // read with the contacts
   if (starts_with(base, "CONTROL_IMPLICIT")) return Support::Harmless;  // IMFLAG is checked record by record
   if (in(base, {"CONTROL_SHELL", "CONTROL_SOLID", "CONTROL_ACCURACY", "CONTROL_RIGID", "CONTROL_SOLUTION"}))
     return Support::Approximated;
@@ -213,17 +218,24 @@ struct Checker {
                                                    where.line, spelling));
           break;
         case Support::Skipped:
-          if (options.skip_contact) {
+          // A sliding contact: run, unless the caller asked to skip sliding contacts.
+          if (std::string why; !options.skip_contact && !contact_options_supported(*kw.layout, why)) {
+            refuse(where, fmt::format("{} is not supported by the solver: {} (run with skip_contact to run without it)", spelling, why));
+          } else if (options.skip_contact) {
             out.skipped.push_back(fmt::format("{} at {}:{}", spelling, where.file, where.line));
-            out.approximations.push_back(fmt::format("{}:{}: {} not run (skip_contact): parts pass through each other",
-                                                     where.file, where.line, spelling));
-          } else {
-            refuse(where, fmt::format("{} is not supported: contact is not implemented (run with skip_contact to ignore it)", spelling));
+            out.approximations.push_back(fmt::format(
+                "{}:{}: {} not run (skip_contact): its parts pass through each other without a force", where.file,
+                where.line, spelling));
           }
           break;
         case Support::Refused:
           if (kw.kind == SegmentKind::Encrypted) refuse(where, "encrypted block: the solver cannot read it");
           else if (!kw.layout) refuse(where, fmt::format("{} is not known to rigkit's schema, so the solver cannot honour it", spelling));
+          else if (kw.layout->base == "CONTACT") {
+            std::string why;
+            contact_options_supported(*kw.layout, why);
+            refuse(where, fmt::format("{} is not supported by the solver: {}", spelling, why));
+          }
           else refuse(where, fmt::format("{} is not supported by the solver", spelling));
           break;
       }

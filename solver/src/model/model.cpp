@@ -170,6 +170,7 @@ Model build_model(const Deck& deck, ResolvedModel resolved, const Controls& cont
       mp.rigid = true;
       mp.formulation = "rigid (*MAT_RIGID)";
       mp.mass = lump_rigid_part_mass(rm, p, refs, na.mass.data());
+      mp.bulk_modulus = make_part_material(deck, *mat, curves)->elastic().bulk();
       m.parts.push_back(mp);
       continue;
     }
@@ -238,6 +239,7 @@ Model build_model(const Deck& deck, ResolvedModel resolved, const Controls& cont
     mp.formulation = block->formulation();
     const ElasticConstants ec = in.material ? in.material->elastic() : ElasticConstants{};
     if (ec.density > 0 && ec.youngs > 0) mp.wave_speed = std::max(ec.solid_wave_speed(), ec.bar_wave_speed());
+    if (ec.youngs > 0 && ec.poisson < 0.5) mp.bulk_modulus = ec.bulk();
     // Mass of this block alone: the nodes' masses before and after it adds its share.
     std::vector<uint32_t> block_nodes(block->connectivity(), block->connectivity() + block->size() * size_t(block->nodes_per_element()));
     std::sort(block_nodes.begin(), block_nodes.end());

@@ -25,6 +25,7 @@ struct ModelPart {
   int64_t elements = 0;
   bool rigid = false;            // *MAT_RIGID: moved by the rigid bodies, no element forces
   double wave_speed = 0;         // largest material wave speed (shooting-node criterion)
+  double bulk_modulus = 0;       // of its material (contact penalty stiffness); 0 when it has none
   int block = -1;                // index into Model::blocks, -1 when the part has no elements
 };
 

@@ -27,6 +27,7 @@ void Recorder::maybe_record(double t, const Simulation& sim, RigidWalls& walls, 
   s.damping = e.damping;
   s.rigid_wall = e.rigid_wall;
   s.external_work = e.external_work;
+  s.sliding = e.sliding;
   for (const ModelPart& p : m_.parts) s.added_mass += p.added_mass;
   s.part_kinetic = e.part_kinetic;
   s.part_internal = e.part_internal;
@@ -53,6 +54,14 @@ void Recorder::maybe_record(double t, const Simulation& sim, RigidWalls& walls, 
     walls_.assign(ws.size(), {});
     for (size_t w = 0; w < ws.size(); ++w) walls_[w].id = ws[w].id;
   }
+  for (size_t i = 0; contacts_ && i < contacts_->size(); ++i) {
+    ContactForceHistory& h = contact_forces_[i];
+    h.time.push_back(t);
+    h.fx.push_back(contacts_->force(i)[0]);
+    h.fy.push_back(contacts_->force(i)[1]);
+    h.fz.push_back(contacts_->force(i)[2]);
+    h.energy.push_back(contacts_->energy(i));
+  }
   for (size_t w = 0; w < ws.size(); ++w) {
     walls_[w].time.push_back(t);
     walls_[w].normal_force.push_back(ws[w].normal_force);
@@ -62,7 +71,19 @@ void Recorder::maybe_record(double t, const Simulation& sim, RigidWalls& walls, 
   }
 }
 
+void Recorder::watch(const Contacts* contacts) {
+  contacts_ = contacts;
+  contact_forces_.clear();
+  if (!contacts) return;
+  for (size_t i = 0; i < contacts->size(); ++i) {
+    ContactForceHistory h;
+    h.id = contacts->id(i);
+    contact_forces_.push_back(std::move(h));
+  }
+}
+
 void Recorder::move_into(RunResult& r) {
+  r.contact_forces = std::move(contact_forces_);
   r.energies = std::move(energies_);
   r.nodes = std::move(nodes_);
   r.rigid_walls = std::move(walls_);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact/contacts.hpp"
 #include "model/rigid_wall.hpp"
 #include "model/simulation.hpp"
 #include "rigkit/solver/run.hpp"
@@ -16,6 +17,8 @@ class Recorder {
   // Records when t has reached the next output time (or `force`).
   void maybe_record(double t, const Simulation& sim, RigidWalls& walls, bool force = false);
   void move_into(RunResult& r);
+  // Contact forces and energies are recorded too (nullptr: none).
+  void watch(const Contacts* contacts);
 
  private:
   const Model& m_;
@@ -24,6 +27,8 @@ class Recorder {
   std::vector<EnergySample> energies_;
   std::vector<NodeHistory> nodes_;
   std::vector<RigidWallForce> walls_;
+  const Contacts* contacts_ = nullptr;
+  std::vector<ContactForceHistory> contact_forces_;
 };
 
 }  // namespace rigkit::solver

@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include "airbag/airbags.hpp"
+#include "contact/contacts.hpp"
 #include "curve/curve_table.hpp"
 #include "model/block_factory.hpp"
 #include "model/constraints.hpp"
@@ -114,10 +115,11 @@ void check_spring_masses(Model& model, const RigidBodies* rigid) {
 // nodes that are not rigid-body slaves (elements, *ELEMENT_MASS,
 // *ELEMENT_INERTIA) plus every rigid body's mass (*PART_INERTIA and CNRB
 // _INERTIA as given).
-double moving_mass(const Model& model, const RigidBodies* rigid) {
+double moving_mass(const Model& model, const RigidBodies* rigid, const std::vector<uint32_t>& tied) {
   double total = 0;
   for (size_t i = 0; i < model.nodes.size(); ++i)
     if (!rigid || !rigid->is_slave()[i]) total += model.nodes.mass[i] - model.nodes.added_mass[i];
+  for (uint32_t r : tied) total -= model.nodes.mass[r];  // a tied node's mass is counted at its master segment's nodes
   if (rigid)
     for (size_t b = 0; b < rigid->size(); ++b) total += rigid->body(b).mass;
   return total;
@@ -168,14 +170,17 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   }
   if (constraints.has_rigid_motion()) constraints.bind_rigid_bodies(rigid, model);
   check_spring_masses(model, couplings.rigid);
-  result.model_mass = moving_mass(model, couplings.rigid);
+  // Contacts and ties (ties move their slaves' masses to the master nodes).
+  const std::vector<uint8_t> rigid_slave = couplings.rigid ? rigid.is_slave() : std::vector<uint8_t>(model.nodes.size(), 0);
+  std::unique_ptr<Contacts> contacts =
+      Contacts::build(deck, model, sets, rigid_slave, constraints.prescribed_nodes(), opt.skip_contact, result.approximations);
+  result.model_mass = moving_mass(model, couplings.rigid, contacts ? contacts->driven_nodes() : std::vector<uint32_t>{});
   Joints joints = Joints::build(deck, model.resolved);
   if (joints.size() > 0) {
     // A slave node moves with its body: the joint spring sees the body's mass
     // (CNRB nodes are often massless themselves).
     if (couplings.rigid) joints.use_rigid_body_masses(rigid, model.nodes);
-    couplings.joint_forces = [&joints](NodalArrays& n, double dt) { joints.add_forces(n, dt); };
-    couplings.joint_energy = [&joints] { return joints.energy(); };
+    couplings.participants.push_back(&joints);
     result.approximations.push_back(
         "joints are penalty springs (stiffness from RPS, the nodes' masses and the step); their energy is counted as internal");
   }
@@ -186,7 +191,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   // Tyres (*AIRBAG_SIMPLE_PRESSURE_VOLUME) and thermal pre-tension (*LOAD_THERMAL_VARIABLE).
   Airbags airbags = Airbags::build(deck, model, sets, curves);
   if (!airbags.empty()) {
-    couplings.follower_loads = [&airbags](Phase ph, double t, const NodalArrays& n, double* f) { airbags.add_forces(ph, t, n, f); };
+    couplings.participants.push_back(&airbags);
     result.approximations.push_back(
         "airbags (*AIRBAG_SIMPLE_PRESSURE_VOLUME): uniform gauge pressure from the enclosed volume, p A / 4 per segment "
         "node; the pressure's work is counted as external work, the gas is not in the energy total");
@@ -194,11 +199,13 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   ThermalLoads thermal = ThermalLoads::build(deck, model, sets, curves);
   if (!thermal.empty()) {
     thermal.attach(model);
-    couplings.before_forces = [&thermal](Phase ph, double t) { thermal.update(ph, t); };
+    couplings.participants.push_back(&thermal);
     result.approximations.push_back(
         "*LOAD_THERMAL_VARIABLE: one temperature per element (the mean of its nodes'), no heat conduction; in dynamic "
         "relaxation without LCIDR the temperature stays at its transient value at time 0");
   }
+
+  if (contacts) couplings.participants.push_back(contacts.get());  // last: ties move the forces of the others too
 
   result.end_time = opt.end_time >= 0 ? opt.end_time : controls.end_time;
   if (!(result.end_time > 0) && controls.end_cycle <= 0)
@@ -320,6 +327,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   }
 
   Recorder recorder(model, rows, interval);
+  recorder.watch(contacts.get());
   sim.on_state = [&](double t) { recorder.maybe_record(t, sim, walls); };
   const int64_t cycles_before = sim.cycles();
   while (ok) {
@@ -376,6 +384,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       result.approximations.push_back(fmt::format("part {}: {}", p.id, p.formulation));
   }
   recorder.move_into(result);
+  if (contacts) result.contacts = contacts->summaries();
   result.final_node_id = model.resolved.nodes.id;
   result.final_xyz = model.nodes.x;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -21,6 +21,9 @@ Simulation::Simulation(Model& model, const Loads& loads, const Constraints& cons
   const size_t n = m_.nodes.size();
   slave_.assign(n, 0);
   if (couplings_.rigid) slave_ = couplings_.rigid->is_slave();
+  driven_.assign(n, 0);
+  for (Participant* p : couplings_.participants)
+    for (uint32_t r : p->driven_nodes()) driven_[r] = 1;
   active_block_.assign(m_.blocks.size(), 0);
   for (size_t b = 0; b < m_.blocks.size(); ++b) {
     if (m_.parts[size_t(m_.block_part[b])].rigid) continue;
@@ -98,7 +101,7 @@ bool Simulation::cycle(const CycleOptions& o) {
   NodalArrays& na = m_.nodes;
   const size_t n = na.size();
   const long long nn = (long long)n;
-  if (couplings_.before_forces) couplings_.before_forces(o.phase, t_);
+  for (Participant* p : couplings_.participants) p->before_forces(o.phase, t_);
   if (!element_forces()) return false;
   if (o.estimate_frequency) fint_ = na.f;
 
@@ -106,13 +109,11 @@ bool Simulation::cycle(const CycleOptions& o) {
   // exact for loads constant or linear over a step).
   std::fill(fext_.begin(), fext_.end(), 0.0);
   loads_.add(o.phase, t_, na, fext_.data());
-  if (couplings_.follower_loads) {
-    try {
-      couplings_.follower_loads(o.phase, t_, na, fext_.data());
-    } catch (const std::exception& e) {
-      failure_ = fmt::format("at time {:.6g}: {}", t_, e.what());
-      return false;
-    }
+  try {
+    for (Participant* p : couplings_.participants) p->add_external(o.phase, t_, na, fext_.data());
+  } catch (const std::exception& e) {
+    failure_ = fmt::format("at time {:.6g}: {}", t_, e.what());
+    return false;
   }
   double work = 0;
 #pragma omp parallel for reduction(+ : work) schedule(static) if (n >= kParallelNodes)
@@ -121,6 +122,14 @@ bool Simulation::cycle(const CycleOptions& o) {
     na.f[size_t(k)] += fext_[size_t(k)];
   }
   e_.external_work += work;
+  // Forces between parts of the model at t_n (contact).
+  const ForceStage stage{o.phase, t_, dt_prev_, dx_prev_.data(), cycles_ == 0};
+  try {
+    for (Participant* p : couplings_.participants) p->add_internal(stage, na);
+  } catch (const std::exception& e) {
+    failure_ = fmt::format("at time {:.6g}: {}", t_, e.what());
+    return false;
+  }
 
   // The next step (may add mass), then the velocity update.
   try {
@@ -137,9 +146,11 @@ bool Simulation::cycle(const CycleOptions& o) {
     return false;
   }
   dt_next_ = step_.dt;
-  // Joint penalty stiffness is set for the step it acts over.
-  if (couplings_.joint_forces) couplings_.joint_forces(na, dt_next_);
-  if (couplings_.joint_energy) e_.joints = couplings_.joint_energy();
+  // Joint penalty stiffness is set for the step it acts over; ties move
+  // the forces of their nodes to the master segments last.
+  for (Participant* p : couplings_.participants) p->add_step_forces(na, dt_next_);
+  for (Participant* p : couplings_.participants) p->transfer_forces(na);
+  for (Participant* p : couplings_.participants) p->add_energies(e_);
   smallest_dt_ = smallest_dt_ > 0 ? std::min(smallest_dt_, dt_next_) : dt_next_;
   const double dt_avg = 0.5 * (dt_prev_ + dt_next_);
   const double c = o.damping;
@@ -153,7 +164,9 @@ bool Simulation::cycle(const CycleOptions& o) {
     const size_t r = size_t(i);
     if (slave_[r]) continue;
     const double m = na.mass[r];
-    for (int d = 0; d < 3; ++d) {
+    // A tied node's translations follow its master segment (its force went
+    // there); its rotations are its own.
+    for (int d = 0; d < 3 && !driven_[r]; ++d) {
       const size_t k = 3 * r + size_t(d);
       const double a = m > 0 ? na.f[k] / m : 0.0;
       if (!std::isfinite(a) || (m <= 0 && na.f[k] != 0)) bad = std::max(bad, i);
@@ -179,6 +192,7 @@ bool Simulation::cycle(const CycleOptions& o) {
     return false;
   }
   if (couplings_.rigid) couplings_.rigid->update(na, dt_next_);
+  for (Participant* p : couplings_.participants) p->constrain_velocities(na, dt_next_);
   e_.external_work += constraints_.apply(o.phase, t_, dt_avg, dt_next_, na);
   if (!walls_.empty()) {
     e_.rigid_wall += walls_.apply(t_, dt_avg, dt_next_, na, v_old_);
@@ -188,7 +202,7 @@ bool Simulation::cycle(const CycleOptions& o) {
   if (c > 0) {
 #pragma omp parallel for reduction(+ : damping_work) schedule(static) if (n >= kParallelNodes)
     for (long long i = 0; i < nn; ++i) {
-      if (slave_[size_t(i)]) continue;
+      if (slave_[size_t(i)] || driven_[size_t(i)]) continue;
       for (int d = 0; d < 3; ++d) {
         const size_t k = 3 * size_t(i) + size_t(d);
         const double vm = 0.5 * (v_old_[k] + na.v[k]);
@@ -221,6 +235,13 @@ bool Simulation::cycle(const CycleOptions& o) {
   for (size_t i = 0; i < n; ++i) {
     if (slave_[i]) {
       for (int d = 0; d < 3; ++d) v_mean_[3 * i + size_t(d)] = na.v[3 * i + size_t(d)];  // the body's chord velocity
+      continue;
+    }
+    if (driven_[i]) {  // a tied node: its mass moves with its master segment's nodes, and is counted there
+      for (int d = 0; d < 3; ++d) {
+        const size_t j = 3 * i + size_t(d);
+        v_mean_[j] = dt_prev_ == 0 ? v_old_[j] : 0.5 * (v_old_[j] + na.v[j]);
+      }
       continue;
     }
     double k = 0, k_mean = 0;

@@ -5,10 +5,12 @@
 // dt_{n-1/2} (0 before the first cycle, so the first velocity update is a
 // half step and constant accelerations are integrated exactly). The cycle:
 //   element forces at x^n (strain rates from v^{n-1/2}) -> gather -> loads
-//   -> joints -> new step dt_{n+1/2} (with mass scaling) -> accelerations
-//   -> v^{n+1/2} = v^{n-1/2} + a^n (dt_{n-1/2} + dt_{n+1/2}) / 2
-//   -> rigid bodies -> SPC / prescribed motion -> rigid walls
+//   -> contact -> new step dt_{n+1/2} (with mass scaling) -> joints -> ties
+//   -> accelerations -> v^{n+1/2} = v^{n-1/2} + a^n (dt_{n-1/2} + dt_{n+1/2}) / 2
+//   -> rigid bodies -> tied nodes -> SPC / prescribed motion -> rigid walls
 //   -> x^{n+1} = x^n + v^{n+1/2} dt_{n+1/2}.
+// Everything besides elements and rigid bodies takes part as a Participant
+// (model/participant.hpp), called in registration order.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -18,29 +20,26 @@
 #include "model/constraints.hpp"
 #include "model/loads.hpp"
 #include "model/model.hpp"
+#include "model/participant.hpp"
 #include "model/rigid_wall.hpp"
 #include "model/time_step.hpp"
 #include "rigkit/solver/rigid_bodies.hpp"
 
 namespace rigkit::solver {
 
-// Hooks for the constraint objects that may be absent from a build.
+// What takes part in the cycle besides the element blocks.
 struct Couplings {
   RigidBodies* rigid = nullptr;
-  std::function<void(NodalArrays&, double)> joint_forces;  // empty: no joints
-  std::function<double()> joint_energy;                    // stored in the joints' penalty springs
-  // Before the element forces of each cycle, at t_n (nodal temperatures of thermal loads).
-  std::function<void(Phase, double)> before_forces;
-  // Loads that depend on the current coordinates (airbag pressure), added to
-  // the external forces at t_n so their work counts as external work.
-  std::function<void(Phase, double, const NodalArrays&, double*)> follower_loads;
+  std::vector<Participant*> participants;  // called in this order at every stage
 };
 
 struct Energies {
   double kinetic = 0, internal = 0, hourglass = 0, damping = 0, rigid_wall = 0, external_work = 0;
-  double joints = 0;  // stored in joint penalty springs (reported as internal energy)
+  double joints = 0;   // stored in joint penalty springs (reported as internal energy)
+  double sliding = 0;  // contact: stored in the penalty springs plus dissipated by friction and damping
+  std::vector<double> interface_sliding;  // per sliding interface, in the contacts' order
   std::vector<double> part_kinetic, part_internal, part_hourglass;
-  double total() const { return kinetic + internal + joints + hourglass + damping + rigid_wall; }
+  double total() const { return kinetic + internal + joints + hourglass + damping + rigid_wall + sliding; }
 };
 
 struct CycleOptions {
@@ -98,7 +97,7 @@ class Simulation {
   TimeStep& time_step_;
   Couplings couplings_;
   double shooting_speed_;
-  std::vector<uint8_t> slave_, active_block_;
+  std::vector<uint8_t> slave_, driven_, active_block_;  // rigid-body slaves; nodes a participant drives
   std::vector<int> node_part_;  // first part of each node, -1 none
   std::vector<double> fext_, fext_prev_, dx_prev_, fint_, v_old_, omega_old_, v_mean_, u_ref_;
   struct Chunk {

@@ -16,13 +16,14 @@
 
 #include "model/loads.hpp"
 #include "model/model.hpp"
+#include "model/participant.hpp"
 #include "model/sets.hpp"
 
 namespace rigkit::solver {
 
 class CurveTable;
 
-class ThermalLoads {
+class ThermalLoads : public Participant {
  public:
   // Throws DeckError for undefined sets, nodes or curves.
   static ThermalLoads build(const Deck& deck, const Model& model, const SetIndex& sets, const CurveTable& curves);
@@ -33,6 +34,8 @@ class ThermalLoads {
   void attach(Model& model) const;
   // Nodal temperatures at time t of `phase` (1 per node row).
   void update(Phase phase, double t);
+  // The cycle: temperatures at t_n before the element forces read them.
+  void before_forces(Phase phase, double t) override { update(phase, t); }
   const std::vector<double>& temperatures() const { return temperature_; }
 
  private:

@@ -46,7 +46,8 @@ struct EnergySample {
   double time = 0;
   double kinetic = 0, internal = 0, hourglass = 0, damping = 0, rigid_wall = 0, external_work = 0;
   double added_mass = 0;  // mass added by DT2MS mass scaling, total
-  double total() const { return kinetic + internal + hourglass + damping + rigid_wall; }
+  double sliding = 0;     // contact interfaces: penalty springs plus friction and damping dissipation
+  double total() const { return kinetic + internal + hourglass + damping + rigid_wall + sliding; }
   std::vector<double> part_kinetic, part_internal, part_hourglass;
 };
 
@@ -66,6 +67,29 @@ struct AccelerometerHistory {
 struct RigidWallForce {
   int64_t id = 0;
   std::vector<double> time, normal_force, fx, fy, fz;
+};
+
+// One contact interface's force on its slave side (from the master side)
+// and its energy, at the history interval.
+struct ContactForceHistory {
+  int64_t id = 0;
+  std::vector<double> time, fx, fy, fz, energy;
+};
+
+// What one contact interface did over the run.
+struct ContactSummary {
+  int64_t id = 0;
+  std::string title, keyword, form;  // form: "penalty", "tie (constraint)", "tie (penalty offset)"
+  int64_t slave_nodes = 0, master_segments = 0;
+  int64_t sorts = 0;                 // bucket sorts (the motion criterion decides when)
+  int64_t active_cycles = 0;
+  int64_t initial_penetrations = 0, nodes_moved = 0;  // at the start; moved (IGNORE 0) or tracked
+  double largest_initial_penetration = 0;
+  int64_t largest_initial_penetration_node = 0;
+  int64_t tied = 0, untied = 0;
+  double largest_tie_projection = 0;
+  double peak_energy = 0, lowest_energy = 0;  // of the interface over the run
+  double soft_stiffness_ratio = 0;   // SOFT 1: largest ratio of its stiffness to the SOFT 0 one
 };
 
 struct PartSummary {
@@ -95,6 +119,8 @@ struct RunResult {
   std::vector<NodeHistory> nodes;
   std::vector<AccelerometerHistory> accelerometers;
   std::vector<RigidWallForce> rigid_walls;
+  std::vector<ContactForceHistory> contact_forces;
+  std::vector<ContactSummary> contacts;
   std::vector<int64_t> final_node_id;      // final state, deck node order
   std::vector<double> final_xyz;           // deformed coordinates (3 per node, main-file frame)
   double wall_seconds = 0;

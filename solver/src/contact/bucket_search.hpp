@@ -1,0 +1,41 @@
+#pragma once
+// Broad phase of the contact search: a bucket sort of the master segments
+// into a uniform grid, queried with each slave node.
+//
+// Each segment's box, grown by the pair's contact distance and the search
+// margin, goes into every cell it overlaps; a slave node's candidates are
+// the segments of its cell whose grown box holds it. The sort stays valid
+// while no node has moved by more than the margin in total: re-sort when
+// the largest slave displacement plus the largest master displacement since
+// the last sort reaches the margin (the motion criterion OpenRadioss's
+// TYPE7 notes describe), never at a fixed interval.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "contact/contact_surface.hpp"
+
+namespace rigkit::solver {
+
+struct Candidates {
+  std::vector<uint32_t> offset;   // slave i's candidates are segment[offset[i] .. offset[i+1])
+  std::vector<uint32_t> segment;
+};
+
+class BucketSearch {
+ public:
+  // Sorts at coordinates x and fills the candidates of every slave node.
+  void sort(const double* x, const MasterSegments& m, const SlaveNodes& s, double margin, Candidates& out);
+  // True when the nodes moved far enough since the last sort that a pair
+  // now within reach may be missing.
+  bool needs_sort(const double* x, const MasterSegments& m, const SlaveNodes& s) const;
+  int64_t sorts() const { return sorts_; }
+
+ private:
+  double margin_ = 0;
+  std::vector<double> x_slave_, x_master_;  // coordinates at the last sort
+  std::vector<uint32_t> master_rows_;       // distinct master node rows
+  int64_t sorts_ = 0;
+};
+
+}  // namespace rigkit::solver

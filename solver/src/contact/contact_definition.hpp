@@ -1,0 +1,103 @@
+#pragma once
+// One *CONTACT_... record as the solver runs it: its type, its two sides,
+// friction, penalty and thickness factors, birth and death, and the optional
+// cards A-C where they change results. Reading refuses by name every field
+// value the contact code does not honour, so a run never computes something
+// else than the deck asks for.
+//
+// Keyword layout: LS-DYNA Keyword User's Manual Vol. I, *CONTACT (cards 1-3,
+// optional cards A-G, ID/TITLE and MPP cards), and *CONTROL_CONTACT.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rigkit/core/deck.hpp"
+#include "rigkit/core/diagnostics.hpp"
+
+namespace rigkit::solver {
+
+enum class ContactKind : uint8_t {
+  SurfaceToSurface,         // nodes of each side against the other's segments
+  OneWaySurfaceToSurface,   // slave nodes against master segments only
+  NodesToSurface,           // the same, the slave side given as nodes
+  SingleSurface,            // every node against every segment of one surface
+  TiedNodesToSurface,       // slave nodes held at their place on the master segments
+  TiedSurfaceToSurface,     // the same for the nodes of a slave surface
+  TiedShellEdgeToSurface,   // the same; shell edges keep their rotations (translations tied)
+};
+
+enum class TieForm : uint8_t {
+  Constraint,         // no offset form: slave projected onto the segment, held kinematically
+  Offset,             // _OFFSET / _BEAM_OFFSET: penalty springs hold the offset
+  ConstrainedOffset,  // _CONSTRAINED_OFFSET: held kinematically at its offset
+};
+
+// SSTYP / MSTYP: what SSID / MSID names.
+enum class SideKind : uint8_t { SegmentSet = 0, ShellSet = 1, PartSet = 2, Part = 3, NodeSet = 4, All = 5, ExemptPartSet = 6 };
+
+struct ContactSide {
+  int64_t id = 0;  // effective ID of the set or part (0 with All)
+  SideKind kind = SideKind::PartSet;
+  int64_t box = 0;  // SBOXID / MBOXID: only what lies in this *DEFINE_BOX at the start (0: everything)
+  Location where;
+};
+
+struct ContactControls {  // *CONTROL_CONTACT, what the contacts read of it
+  double slsfac = 0.1;
+  int shlthk = 0;   // 0: non-automatic contacts ignore shell thickness; 1: honour it except on rigid parts; 2: everywhere
+  int penopt = 1;   // 1: the smaller of slave and master stiffness
+  int ignore = 0;   // initial penetrations: 0 move the nodes out, 1/2 track them
+  int thkchg = 0;
+  int orien = 1;
+  int enmass = 0;
+  int frceng = 0;
+  Location where;
+};
+
+struct ContactDefinition {
+  int64_t id = 0;       // CID (effective), or the position in the deck (1-based) without _ID/_TITLE
+  std::string title;    // heading, or the keyword's name
+  std::string keyword;  // as spelled, for messages
+  Location where;
+  ContactKind kind = ContactKind::SurfaceToSurface;
+  bool automatic = false;  // AUTOMATIC_*: shell thickness always counts, both sides of a shell are in contact
+  TieForm tie = TieForm::Constraint;
+  ContactSide slave, master;
+  // Card 2: friction, viscous damping, birth and death.
+  double fs = 0, fd = 0, dc = 0, vc = 0, vdc = 0;
+  double birth = 0, death = 1e20;
+  bool death_in_relaxation_only = false;  // DT < 0: inactive during dynamic relaxation
+  bool birth_in_relaxation = false;       // BT < 0: birth time followed in relaxation, ignored after it
+  // Card 3: penalty scale factors, contact thicknesses (0: the shells'), their scale factors.
+  double sfs = 1, sfm = 1, sst = 0, mst = 0, sfst = 1, sfmt = 1, fsf = 1, vsf = 1;
+  // Optional card A.
+  int soft = 0;
+  double sofscl = 0.1;
+  double maxpar = 1.025;  // a node whose foot on the segment's plane is within (MAXPAR - 1) x its size counts as inside
+  // Optional cards B and C.
+  double penmax = 0;  // 0: the default (0.4 of the contact thickness, or of a solid segment's size)
+  int ignore = 0;     // effective IGNORE (card C, MPP card, or *CONTROL_CONTACT)
+  bool tied() const {
+    return kind == ContactKind::TiedNodesToSurface || kind == ContactKind::TiedSurfaceToSurface ||
+           kind == ContactKind::TiedShellEdgeToSurface;
+  }
+  bool two_way() const { return kind == ContactKind::SurfaceToSurface; }
+};
+
+struct ContactDefinitions {
+  ContactControls controls;
+  std::vector<ContactDefinition> contacts;
+};
+
+// Every *CONTACT_ record of the deck that the contact code runs. Throws
+// DeckError listing every refused field value at once (file, line, keyword,
+// field). `skip_sliding` leaves the sliding contacts out (ties stay).
+ContactDefinitions read_contacts(const Deck& deck, bool skip_sliding);
+
+// The contact options the solver runs (for the keyword support table).
+bool contact_options_supported(const KeywordLayout& layout, std::string& why);
+bool is_tied_contact(const KeywordLayout& layout);
+// Ties, tiebreaks and spot welds hold a model together: never skipped.
+bool holds_parts_together(const KeywordLayout& layout);
+
+}  // namespace rigkit::solver

@@ -1,0 +1,57 @@
+#pragma once
+// The two sides of a contact as the search and the force loops see them:
+// master segments with their contact half-thickness and penalty stiffness,
+// and slave nodes with theirs.
+//
+// Penalty stiffness, SOFT = 0 (LS-DYNA Theory Manual, contact chapter;
+// Hallquist, Goudreau & Benson 1985): a shell segment of area A and largest
+// diagonal d in a material of bulk modulus K gets k = f K A / d, a solid's
+// outer face k = f K A^2 / V with V the solid's volume, f = SLSFAC times
+// SFS or SFM. A node's stiffness is the smallest of the segments around it
+// (PENOPT = 1 takes the smaller of node and segment in each pair).
+//
+// Contact thickness: a shell's thickness (SST/MST when given, times
+// SFST/SFMT) counts for the automatic types always and for the others when
+// *CONTROL_CONTACT SHLTHK asks (1: not on rigid parts; 2: on all); a solid
+// face and a *SET_SEGMENT entry have none. Each side keeps half of it, so
+// a node touches a segment at the sum of both halves.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contact/contact_definition.hpp"
+#include "model/model.hpp"
+#include "model/segments.hpp"
+#include "model/sets.hpp"
+
+namespace rigkit::solver {
+
+struct MasterSegments {
+  std::vector<uint32_t> nodes;       // 4 node rows per segment (a triangle repeats its third)
+  std::vector<double> half_thickness;
+  std::vector<double> stiffness;     // SOFT = 0 penalty stiffness
+  std::vector<double> size;          // characteristic length (shortest diagonal): depth limits
+  std::vector<uint8_t> solid;        // 1: the face of a solid (one-sided), 0: a shell (two-sided)
+  size_t size_count() const { return nodes.size() / 4; }
+};
+
+struct SlaveNodes {
+  std::vector<uint32_t> rows;
+  std::vector<double> half_thickness;
+  std::vector<double> stiffness;     // SOFT = 0; +inf where the side has no segments (node sets)
+};
+
+struct ContactSides {
+  MasterSegments master;   // segments the slave nodes are checked against
+  SlaveNodes slave;
+  // Two-way contacts: the master side's nodes against the slave side's segments.
+  MasterSegments slave_segments;
+  SlaveNodes master_nodes;
+};
+
+// Builds the sides of contact c. Throws DeckError for an undefined or empty
+// side (with its location). Rigid parts count as any other.
+ContactSides build_sides(const Deck& deck, const Model& model, const SetIndex& sets, const ContactDefinition& c,
+                         const ContactControls& controls);
+
+}  // namespace rigkit::solver

@@ -1,0 +1,210 @@
+#include "contact/contacts.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "model/simulation.hpp"
+
+namespace rigkit::solver {
+
+std::unique_ptr<Contacts> Contacts::build(const Deck& deck, Model& model, const SetIndex& sets,
+                                          const std::vector<uint8_t>& rigid_slave, const std::vector<uint8_t>& prescribed,
+                                          bool skip_sliding, std::vector<std::string>& approximations) {
+  ContactDefinitions defs = read_contacts(deck, skip_sliding);
+  if (defs.contacts.empty()) return nullptr;
+  auto out = std::unique_ptr<Contacts>(new Contacts());
+  std::vector<Diagnostic> problems;
+  const std::vector<int64_t>& ids = model.resolved.nodes.id;
+  std::vector<uint8_t> movable(model.nodes.size(), 1);
+  for (size_t i = 0; i < movable.size(); ++i) movable[i] = !rigid_slave[i] && !prescribed[i];
+  std::vector<uint8_t> tied(model.nodes.size(), 0);
+  // Ties first: their slaves are placed on their segments before any
+  // sliding contact looks for initial penetrations.
+  std::vector<ContactDefinition> order;
+  for (auto& c : defs.contacts)
+    if (c.tied()) order.push_back(c);
+  for (auto& c : defs.contacts)
+    if (!c.tied()) order.push_back(c);
+  out->interfaces_.reserve(order.size());
+  for (ContactDefinition& c : order) {
+    Interface f;
+    f.def = std::move(c);
+    out->interfaces_.push_back(std::move(f));
+    Interface& it = out->interfaces_.back();
+    const ContactDefinition& d = it.def;
+    try {
+      ContactSides sides = build_sides(deck, model, sets, d, defs.controls);
+      if (d.tied()) {
+        it.tie = std::make_unique<TiedInterface>(d, std::move(sides), model.nodes, rigid_slave, ids);
+        for (uint32_t r : it.tie->driven_nodes()) {
+          if (tied[r])
+            problems.push_back({Severity::Error, "unsupported", d.slave.where,
+                                fmt::format("contact {} ({}): node {} is already tied by another contact; a node can be "
+                                            "tied once", d.id, d.title, ids[r])});
+          tied[r] = 1;
+        }
+        if (it.tie->report().tied == 0)
+          problems.push_back({Severity::Error, "bad-input", d.slave.where,
+                              fmt::format("contact {} ({}): no slave node lies within the tie tolerance of a master segment",
+                                          d.id, d.title)});
+        continue;
+      }
+      const bool single = d.kind == ContactKind::SingleSurface;
+      it.passes.push_back(std::make_unique<PenaltyPass>(d, std::move(sides.master), std::move(sides.slave), single));
+      if (d.two_way())
+        it.passes.push_back(std::make_unique<PenaltyPass>(d, std::move(sides.slave_segments), std::move(sides.master_nodes), false));
+      for (auto& p : it.passes) {
+        const InitialPenetrations ip = p->initial_check(model.nodes, movable, ids);
+        it.initial.count += ip.count;
+        it.initial.moved += ip.moved;
+        if (ip.largest > it.initial.largest) {
+          it.initial.largest = ip.largest;
+          it.initial.largest_node = ip.largest_node;
+        }
+      }
+    } catch (const DeckError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!problems.empty()) throw DeckError(std::move(problems));
+
+  // What the run does differently from LS-DYNA, once per run.
+  bool any_sliding = false, any_offset_tie = false, any_single = false, any_soft = false;
+  for (const Interface& f : out->interfaces_) {
+    any_sliding |= !f.def.tied();
+    any_offset_tie |= f.def.tied() && f.def.tie == TieForm::ConstrainedOffset;
+    any_single |= f.def.kind == ContactKind::SingleSurface;
+    any_soft |= f.def.soft == 1;
+  }
+  if (any_sliding)
+    approximations.push_back(
+        "contact: node-to-segment penalty only (no segment-to-segment or edge-to-edge check), so an edge can pass "
+        "through an edge or a segment larger than the nodes around it without a force; a node is let go past the "
+        "depth limit (the far face of a shell's contact thickness, or half a solid face's size beyond it)");
+  if (any_single)
+    approximations.push_back(
+        "single-surface contact: a node is not checked against the segments that share a node with the segments "
+        "around it (its own neighbourhood), which also hides a fold tighter than two elements");
+  if (any_soft)
+    approximations.push_back("contact SOFT = 1: the stiffness uses the last time step, not the initial one (DTSTIF)");
+  if (any_offset_tie)
+    approximations.push_back(
+        "tied contact _CONSTRAINED_OFFSET: the offset is a fixed vector in global axes; it does not turn with the segment");
+  for (const Interface& f : out->interfaces_) {
+    if (f.tie && f.tie->report().untied > 0) {
+      std::string list;
+      for (int64_t n : f.tie->report().untied_nodes) list += (list.empty() ? "" : ", ") + std::to_string(n);
+      approximations.push_back(fmt::format(
+          "contact {} ({}): {} of {} slave nodes are not tied (no master segment within the tie tolerance), e.g. node {}",
+          f.def.id, f.def.title, f.tie->report().untied, f.tie->report().untied + f.tie->report().tied, list));
+    }
+    if (f.initial.count > 0)
+      approximations.push_back(fmt::format(
+          "contact {} ({}): {} initial penetrations, the largest {:.4g} at node {}; {}", f.def.id, f.def.title,
+          f.initial.count, f.initial.largest, f.initial.largest_node,
+          f.def.ignore == 0 ? fmt::format("{} nodes moved out (IGNORE 0), the others (on rigid bodies or prescribed) tracked", f.initial.moved)
+                            : "tracked (IGNORE 1/2): only deeper penetration pushes back"));
+  }
+  return out;
+}
+
+bool Contacts::active(const ContactDefinition& c, Phase phase, double t) const {
+  if (phase == Phase::Relaxation) return !c.death_in_relaxation_only && t >= c.birth && t <= c.death;
+  const double birth = c.birth_in_relaxation && relaxation_seen_ ? 0.0 : c.birth;
+  return t >= birth && t <= c.death;
+}
+
+void Contacts::add_internal(const ForceStage& stage, NodalArrays& nodes) {
+  if (stage.phase == Phase::Relaxation) relaxation_seen_ = true;
+  for (Interface& f : interfaces_) {
+    const bool on = active(f.def, stage.phase, stage.t);
+    f.force[0] = f.force[1] = f.force[2] = 0;
+    if (f.tie) {
+      if (f.tie->constraint()) continue;
+      if (on) f.tie->add_spring_forces(nodes);
+      f.energy -= f.tie->work(stage.dx_prev);
+      f.tie->commit_forces();
+      if (on)
+        for (int d = 0; d < 3; ++d) f.force[d] = f.tie->resultant()[d];
+    } else {
+      for (auto& p : f.passes) {
+        if (on) p->add_forces(stage, nodes);
+        else p->clear_forces();
+        f.energy -= p->work(stage.dx_prev);
+        p->commit_forces();
+        // The second pass of a two-way contact pushes the master nodes: its
+        // force on the slave side is minus its slave resultant.
+        const double sign = &p == &f.passes.front() ? 1.0 : -1.0;
+        for (int d = 0; d < 3; ++d) f.force[d] += sign * p->resultant()[d];
+      }
+    }
+    if (on) ++f.active_cycles;
+    f.peak_energy = std::max(f.peak_energy, f.energy);
+    f.lowest_energy = std::min(f.lowest_energy, f.energy);
+  }
+}
+
+void Contacts::transfer_forces(NodalArrays& nodes) {
+  for (Interface& f : interfaces_)
+    if (f.tie) f.tie->transfer_forces(nodes);
+}
+
+void Contacts::constrain_velocities(NodalArrays& nodes, double /*dt_next*/) {
+  for (Interface& f : interfaces_)
+    if (f.tie) f.tie->constrain_velocities(nodes);
+}
+
+void Contacts::add_energies(Energies& e) const {
+  e.sliding = 0;
+  e.interface_sliding.resize(interfaces_.size());
+  for (size_t i = 0; i < interfaces_.size(); ++i) {
+    e.interface_sliding[i] = interfaces_[i].energy;
+    e.sliding += interfaces_[i].energy;
+  }
+}
+
+std::vector<uint32_t> Contacts::driven_nodes() const {
+  std::vector<uint32_t> out;
+  for (const Interface& f : interfaces_)
+    if (f.tie) {
+      auto d = f.tie->driven_nodes();
+      out.insert(out.end(), d.begin(), d.end());
+    }
+  return out;
+}
+
+std::vector<ContactSummary> Contacts::summaries() const {
+  std::vector<ContactSummary> out;
+  for (const Interface& f : interfaces_) {
+    ContactSummary s;
+    s.id = f.def.id;
+    s.title = f.def.title;
+    s.keyword = f.def.keyword;
+    s.active_cycles = f.active_cycles;
+    s.peak_energy = f.peak_energy;
+    s.lowest_energy = f.lowest_energy;
+    if (f.tie) {
+      s.form = f.tie->constraint() ? "tie (constraint)" : "tie (penalty offset)";
+      s.tied = f.tie->report().tied;
+      s.untied = f.tie->report().untied;
+      s.slave_nodes = s.tied + s.untied;
+      s.largest_tie_projection = f.tie->report().largest_projection;
+    } else {
+      s.form = f.passes.size() == 2 ? "penalty (two-way)" : "penalty";
+      for (const auto& p : f.passes) {
+        s.slave_nodes += int64_t(p->slaves());
+        s.master_segments += int64_t(p->segments());
+        s.sorts += p->sorts();
+        s.soft_stiffness_ratio = std::max(s.soft_stiffness_ratio, p->largest_soft_stiffness_ratio());
+      }
+      s.initial_penetrations = f.initial.count;
+      s.nodes_moved = f.initial.moved;
+      s.largest_initial_penetration = f.initial.largest;
+      s.largest_initial_penetration_node = f.initial.largest_node;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace rigkit::solver

@@ -1,0 +1,63 @@
+#pragma once
+// Every contact of a deck as one participant of the cycle: sliding
+// interfaces (penalty, at t_n) and ties (constraints after the velocity
+// update, or penalty springs in the offset form), in deck order.
+//
+// Birth and death (card 2 BT/DT): during dynamic relaxation an interface is
+// active from |BT| to |DT| unless DT < 0 (then it is off for the whole
+// relaxation); after a relaxation a negative BT no longer delays it, and a
+// positive BT and |DT| apply as given.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/contact_definition.hpp"
+#include "contact/penalty_contact.hpp"
+#include "contact/tied_contact.hpp"
+#include "model/model.hpp"
+#include "model/participant.hpp"
+#include "model/sets.hpp"
+#include "rigkit/solver/run.hpp"
+
+namespace rigkit::solver {
+
+class Contacts : public Participant {
+ public:
+  // nullptr when the deck has no contact the run takes part in. Throws
+  // DeckError for refused field values, undefined sides and impossible ties.
+  static std::unique_ptr<Contacts> build(const Deck& deck, Model& model, const SetIndex& sets,
+                                         const std::vector<uint8_t>& rigid_slave, const std::vector<uint8_t>& prescribed,
+                                         bool skip_sliding, std::vector<std::string>& approximations);
+
+  void add_internal(const ForceStage& stage, NodalArrays& nodes) override;
+  void transfer_forces(NodalArrays& nodes) override;
+  void constrain_velocities(NodalArrays& nodes, double dt_next) override;
+  void add_energies(Energies& e) const override;
+  std::vector<uint32_t> driven_nodes() const override;
+
+  size_t size() const { return interfaces_.size(); }
+  // The force the master side exerts on the slave side (this cycle), and the
+  // interface's energy so far.
+  int64_t id(size_t i) const { return interfaces_[i].def.id; }
+  const double* force(size_t i) const { return interfaces_[i].force; }
+  double energy(size_t i) const { return interfaces_[i].energy; }
+  // What each interface did, for the run report.
+  std::vector<ContactSummary> summaries() const;
+
+ private:
+  struct Interface {
+    ContactDefinition def;
+    std::vector<std::unique_ptr<PenaltyPass>> passes;  // one, or two for a two-way contact
+    std::unique_ptr<TiedInterface> tie;
+    InitialPenetrations initial;
+    double force[3] = {0, 0, 0};
+    double energy = 0, peak_energy = 0, lowest_energy = 0;
+    int64_t active_cycles = 0;
+  };
+  bool active(const ContactDefinition& c, Phase phase, double t) const;
+  std::vector<Interface> interfaces_;
+  bool relaxation_seen_ = false;
+};
+
+}  // namespace rigkit::solver

@@ -1,0 +1,266 @@
+#include "contact/penalty_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "contact/segment_projection.hpp"
+#include "model/parallel.hpp"
+
+namespace rigkit::solver {
+
+namespace {
+
+bool contains(const uint32_t* seg, uint32_t r) { return seg[0] == r || seg[1] == r || seg[2] == r || seg[3] == r; }
+
+}  // namespace
+
+PenaltyPass::PenaltyPass(const ContactDefinition& c, MasterSegments master, SlaveNodes slave, bool single_surface)
+    : c_(c), master_(std::move(master)), slave_(std::move(slave)), single_(single_surface) {
+  const size_t ns = slave_.rows.size(), nm = master_.size_count();
+  side_.assign(ns, 0);
+  segment_.assign(ns, -1);
+  tangential_.assign(3 * ns, 0);
+  initial_.assign(ns, 0);
+  double size = 0;
+  for (double s : master_.size) size += s / double(std::max<size_t>(nm, 1));
+  double thickest = 0;
+  for (double h : master_.half_thickness) thickest = std::max(thickest, h);
+  for (double h : slave_.half_thickness) thickest = std::max(thickest, h);
+  // The search margin: a quarter of the mean segment size (and at least the
+  // thickest contact half-thickness), so a sort lasts for many cycles.
+  margin_ = std::max(0.25 * size, thickest);
+  if (single_) {
+    // Nodes of the segments around each slave node: a segment that has one
+    // of them is the node's own neighbourhood, not something it can hit.
+    std::vector<std::vector<uint32_t>> around(ns);
+    tsl::robin_map<uint32_t, uint32_t> slot;
+    for (size_t i = 0; i < ns; ++i) slot.emplace(slave_.rows[i], uint32_t(i));
+    for (size_t k = 0; k < nm; ++k) {
+      const uint32_t* n = &master_.nodes[4 * k];
+      for (int a = 0; a < 4; ++a) {
+        auto it = slot.find(n[a]);
+        if (it == slot.end()) continue;
+        for (int b = 0; b < 4; ++b) around[it->second].push_back(n[b]);
+      }
+    }
+    ring_offset_.assign(ns + 1, 0);
+    for (size_t i = 0; i < ns; ++i) {
+      auto& v = around[i];
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      ring_.insert(ring_.end(), v.begin(), v.end());
+      ring_offset_[i + 1] = uint32_t(ring_.size());
+    }
+  }
+}
+
+void PenaltyPass::sort_if_needed(const double* x) {
+  if (search_.needs_sort(x, master_, slave_)) search_.sort(x, master_, slave_, margin_, candidates_);
+}
+
+// Which segment a node touches: the one it approached most over the last
+// step (the face it crossed, not a side face it grazes at a corner); among
+// equals the one it touched last cycle, then the nearest.
+PenaltyPass::Hit PenaltyPass::closest(const double* x, const double* dx_prev, size_t i) const {
+  Hit best;
+  const uint32_t r = slave_.rows[i];
+  const double* p = x + 3 * size_t(r);
+  double best_distance = std::numeric_limits<double>::infinity(), best_approach = -std::numeric_limits<double>::infinity();
+  bool best_kept = false;
+  for (uint32_t q = candidates_.offset[i]; q < candidates_.offset[i + 1]; ++q) {
+    const uint32_t k = candidates_.segment[q];
+    const uint32_t* seg = &master_.nodes[4 * size_t(k)];
+    if (contains(seg, r)) continue;
+    if (single_) {
+      const uint32_t* b = ring_.data() + ring_offset_[i];
+      const uint32_t* e = ring_.data() + ring_offset_[i + 1];
+      bool near = false;
+      for (int a = 0; a < 4 && !near; ++a) near = std::binary_search(b, e, seg[a]);
+      if (near) continue;
+    }
+    const Projection pr = project(x, seg, p);
+    const double D = slave_.half_thickness[i] + master_.half_thickness[k];
+    const bool two_sided = c_.automatic && !master_.solid[k];
+    // Inside the segment, extended by MAXPAR: the node's foot on the plane
+    // is within (MAXPAR - 1) x the segment's size of the closest point (a
+    // node right over a shared edge or corner belongs to the segment).
+    double lateral2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double u = p[d] - pr.normal_gap * pr.normal[d] - pr.point[d];
+      lateral2 += u * u;
+    }
+    const double reach = (c_.maxpar - 1) * master_.size[k];
+    double pen = 0, n[3];
+    if (pr.interior || lateral2 <= reach * reach) {
+      double side = 1;
+      if (two_sided) side = side_[i] != 0 ? double(side_[i]) : (pr.normal_gap < 0 ? -1.0 : 1.0);
+      pen = D - side * pr.normal_gap;
+      for (int d = 0; d < 3; ++d) n[d] = side * pr.normal[d];
+      const double limit = c_.penmax > 0 ? c_.penmax * (two_sided ? 2 * D : master_.size[k])
+                                         : (two_sided ? 2 * D : D + 0.5 * master_.size[k]);
+      if (pen > limit) continue;  // through the segment: let go
+    } else {
+      // Beyond the segment's boundary: a rounded edge, for a node on the touching side.
+      if (!two_sided && pr.normal_gap < 0) continue;
+      if (!(pr.distance > 1e-12 * (D + master_.size[k]))) continue;
+      pen = D - pr.distance;
+      for (int d = 0; d < 3; ++d) n[d] = (p[d] - pr.point[d]) / pr.distance;
+    }
+    if (!(pen > 0)) continue;
+    const bool kept = int32_t(k) == segment_[i];
+    double approach = 0;
+    if (dx_prev)
+      for (int d = 0; d < 3; ++d) approach -= n[d] * dx_prev[3 * size_t(r) + size_t(d)];
+    // Equal approach (a node at rest on a face): the segment it kept, then the nearest.
+    const double tie = 1e-6 * master_.size[k];
+    if (approach < best_approach - tie) continue;
+    if (approach <= best_approach + tie) {
+      if (best_kept && !kept) continue;
+      if (best_kept == kept && pr.distance >= best_distance) continue;
+    }
+    best_kept = kept;
+    best_approach = approach;
+    best_distance = pr.distance;
+    best.segment = int32_t(k);
+    best.penetration = pen;
+    for (int d = 0; d < 3; ++d) best.normal[d] = n[d];
+    for (int a = 0; a < 4; ++a) best.weight[a] = pr.weight[a];
+    best.side = n[0] * pr.normal[0] + n[1] * pr.normal[1] + n[2] * pr.normal[2] < 0 ? -1 : 1;
+  }
+  return best;
+}
+
+InitialPenetrations PenaltyPass::initial_check(NodalArrays& nodes, const std::vector<uint8_t>& movable,
+                                               const std::vector<int64_t>& node_ids) {
+  InitialPenetrations out;
+  search_.sort(nodes.x.data(), master_, slave_, margin_, candidates_);
+  for (size_t i = 0; i < slave_.rows.size(); ++i) {
+    const Hit h = closest(nodes.x.data(), nullptr, i);
+    if (h.segment < 0) continue;
+    ++out.count;
+    const uint32_t r = slave_.rows[i];
+    if (h.penetration > out.largest) {
+      out.largest = h.penetration;
+      out.largest_node = node_ids[r];
+    }
+    if (c_.ignore == 0 && movable[r]) {
+      for (int d = 0; d < 3; ++d) {
+        nodes.x[3 * size_t(r) + size_t(d)] += h.penetration * h.normal[d];
+        nodes.x0[3 * size_t(r) + size_t(d)] += h.penetration * h.normal[d];
+      }
+      ++out.moved;
+    } else {
+      initial_[i] = h.penetration;
+    }
+  }
+  return out;
+}
+
+void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
+  const double* x = nodes.x.data();
+  sort_if_needed(x);
+  const size_t ns = slave_.rows.size();
+  std::vector<Hit> hits(ns);
+  const long long n = (long long)ns;
+#pragma omp parallel for schedule(static) if (ns >= kParallelNodes)
+  for (long long i = 0; i < n; ++i) hits[size_t(i)] = closest(x, stage.dx_prev, size_t(i));
+
+  current_.clear();
+  resultant_[0] = resultant_[1] = resultant_[2] = 0;
+  const double dt = stage.dt_prev;
+  const bool friction = c_.fs > 0 || c_.fd > 0;
+  for (size_t i = 0; i < ns; ++i) {
+    const Hit& h = hits[i];
+    double* ft = &tangential_[3 * i];
+    segment_[i] = h.segment;
+    if (h.segment < 0) {
+      side_[i] = 0;
+      initial_[i] = 0;
+      ft[0] = ft[1] = ft[2] = 0;
+      continue;
+    }
+    const uint32_t r = slave_.rows[i];
+    const uint32_t* seg = &master_.nodes[4 * size_t(h.segment)];
+    // Tracked initial penetration (IGNORE 1, 2): only what goes deeper pushes;
+    // as the node backs out the tracked depth follows it.
+    initial_[i] = std::min(initial_[i], h.penetration);
+    const double pen = h.penetration - initial_[i];
+    side_[i] = h.side;  // which side of the segment it touches, for the next cycle
+    double k = std::min(slave_.stiffness[i], master_.stiffness[size_t(h.segment)]);
+    double m_master = 0;
+    for (int a = 0; a < 4; ++a) m_master += h.weight[a] * nodes.mass[seg[a]];
+    const double m_slave = nodes.mass[r];
+    if (c_.soft == 1 && dt > 0) {
+      const double m = std::min(m_slave, m_master);
+      const double soft = 0.5 * c_.sofscl * m / (dt * dt);
+      if (std::isfinite(k) && k > 0) soft_ratio_ = std::max(soft_ratio_, soft / k);
+      k = std::isfinite(k) ? std::max(k, soft) : soft;
+    }
+    if (!std::isfinite(k) || !(k > 0)) continue;
+    double vrel[3];
+    for (int d = 0; d < 3; ++d) {
+      double vm = 0;
+      for (int a = 0; a < 4; ++a) vm += h.weight[a] * nodes.v[3 * size_t(seg[a]) + size_t(d)];
+      vrel[d] = nodes.v[3 * size_t(r) + size_t(d)] - vm;
+    }
+    const double vn = vrel[0] * h.normal[0] + vrel[1] * h.normal[1] + vrel[2] * h.normal[2];
+    double fn = k * pen;
+    if (c_.vdc > 0 && m_slave > 0 && m_master > 0) {
+      const double mstar = m_slave * m_master / (m_slave + m_master);
+      const double c = c_.vsf * c_.vdc / 100 * 2 * std::sqrt(k * mstar);
+      fn -= c * vn;
+    }
+    fn = std::max(fn, 0.0);
+    double F[3];
+    for (int d = 0; d < 3; ++d) F[d] = fn * h.normal[d];
+    if (friction) {
+      double vt[3], t0[3];
+      const double ftn = ft[0] * h.normal[0] + ft[1] * h.normal[1] + ft[2] * h.normal[2];
+      for (int d = 0; d < 3; ++d) {
+        vt[d] = vrel[d] - vn * h.normal[d];
+        t0[d] = ft[d] - ftn * h.normal[d] - k * vt[d] * dt;  // the stick spring, in the current tangent plane
+      }
+      const double speed = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+      const double mu = c_.fsf * (c_.fd + (c_.fs - c_.fd) * std::exp(-c_.dc * speed));
+      double limit = mu * fn;
+      if (c_.vc > 0) limit = std::min(limit, c_.vc * master_area(size_t(h.segment), x));
+      const double mag = std::sqrt(t0[0] * t0[0] + t0[1] * t0[1] + t0[2] * t0[2]);
+      const double scale = mag > limit && mag > 0 ? limit / mag : 1.0;
+      for (int d = 0; d < 3; ++d) {
+        ft[d] = scale * t0[d];
+        F[d] += ft[d];
+      }
+    }
+    current_.push_back({r, {F[0], F[1], F[2]}});
+    for (int a = 0; a < 4; ++a) {
+      if (h.weight[a] == 0) continue;
+      current_.push_back({seg[a], {-h.weight[a] * F[0], -h.weight[a] * F[1], -h.weight[a] * F[2]}});
+    }
+    for (int d = 0; d < 3; ++d) resultant_[d] += F[d];
+  }
+  for (const Contribution& c : current_)
+    for (int d = 0; d < 3; ++d) nodes.f[3 * size_t(c.row) + size_t(d)] += c.f[d];
+}
+
+double PenaltyPass::master_area(size_t k, const double* x) const {
+  const uint32_t* n = &master_.nodes[4 * k];
+  double d1[3], d2[3];
+  for (int d = 0; d < 3; ++d) {
+    d1[d] = x[3 * size_t(n[2]) + size_t(d)] - x[3 * size_t(n[0]) + size_t(d)];
+    d2[d] = x[3 * size_t(n[3]) + size_t(d)] - x[3 * size_t(n[1]) + size_t(d)];
+  }
+  const double a[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]};
+  return 0.5 * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+double PenaltyPass::work(const double* dx) const {
+  double w = 0;
+  for (const Contribution& c : previous_)
+    for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
+  for (const Contribution& c : current_)
+    for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
+  return w;
+}
+
+}  // namespace rigkit::solver

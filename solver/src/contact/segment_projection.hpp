@@ -1,0 +1,28 @@
+#pragma once
+// Closest point of a contact segment to a node.
+//
+// A quadrilateral is split into four triangles about its centroid (so a
+// warped segment is handled symmetrically), a triangle segment (node 4 =
+// node 3) is its own triangle. The closest point of each triangle follows
+// the Voronoi-region test of Ericson, Real-Time Collision Detection (2005),
+// section 5.1.5. The point is returned with the weights of the segment's
+// four nodes (the centroid's weight shared equally), so that a force at the
+// point goes to the nodes with the same resultant and moment, and with the
+// segment's unit normal (x3 - x1) x (x4 - x2).
+#include <cstdint>
+
+namespace rigkit::solver {
+
+struct Projection {
+  double point[3] = {0, 0, 0};
+  double weight[4] = {0, 0, 0, 0};
+  double normal[3] = {0, 0, 1};
+  double distance = 0;     // |node - point|
+  double normal_gap = 0;   // (node - point) . normal
+  bool interior = false;   // the point is inside the segment, not on its boundary
+};
+
+// Closest point of segment `n` (4 node rows) at coordinates x to point p.
+Projection project(const double* x, const uint32_t* n, const double p[3]);
+
+}  // namespace rigkit::solver

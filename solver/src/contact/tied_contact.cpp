@@ -1,0 +1,140 @@
+#include "contact/tied_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "contact/bucket_search.hpp"
+#include "contact/segment_projection.hpp"
+
+namespace rigkit::solver {
+
+TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, NodalArrays& nodes,
+                             const std::vector<uint8_t>& is_rigid_slave, const std::vector<int64_t>& node_ids)
+    : c_(c) {
+  const MasterSegments& m = sides.master;
+  const SlaveNodes& s = sides.slave;
+  double largest = 0;
+  for (double z : m.size) largest = std::max(largest, z);
+  BucketSearch search;
+  Candidates cand;
+  search.sort(nodes.x.data(), m, s, 0.05 * largest + 1e-12, cand);
+  std::vector<Diagnostic> refused;
+  for (size_t i = 0; i < s.rows.size(); ++i) {
+    const uint32_t r = s.rows[i];
+    if (is_rigid_slave[r] && constraint()) {
+      refused.push_back({Severity::Error, "unsupported", c.slave.where,
+                         fmt::format("contact {} ({}): slave node {} belongs to a rigid body; a rigid body cannot be a tied "
+                                     "slave (tie it with *CONSTRAINED_EXTRA_NODES or make the rigid side the master)",
+                                     c.id, c.title, node_ids[r])});
+      continue;
+    }
+    const double* p = &nodes.x[3 * size_t(r)];
+    double best = std::numeric_limits<double>::infinity();
+    Projection hit;
+    int64_t seg = -1;
+    for (uint32_t q = cand.offset[i]; q < cand.offset[i + 1]; ++q) {
+      const uint32_t k = cand.segment[q];
+      const uint32_t* n = &m.nodes[4 * size_t(k)];
+      if (n[0] == r || n[1] == r || n[2] == r || n[3] == r) continue;
+      const Projection pr = project(nodes.x.data(), n, p);
+      const double tol = std::max(1.05 * (s.half_thickness[i] + m.half_thickness[k]), 0.05 * m.size[k]);
+      if (pr.distance > tol || pr.distance >= best) continue;
+      best = pr.distance;
+      hit = pr;
+      seg = k;
+    }
+    if (seg < 0) {
+      ++report_.untied;
+      if (report_.untied_nodes.size() < 10) report_.untied_nodes.push_back(node_ids[r]);
+      continue;
+    }
+    Tie t;
+    t.slave = r;
+    for (int a = 0; a < 4; ++a) {
+      t.master[a] = m.nodes[4 * size_t(seg) + size_t(a)];
+      t.weight[a] = hit.weight[a];
+    }
+    if (t.master[3] == t.master[2]) t.weight[3] = 0;  // a triangle: its third node carries the weight once
+    for (int d = 0; d < 3; ++d) t.offset[d] = p[d] - hit.point[d];
+    t.stiffness = std::min(s.stiffness[i], m.stiffness[size_t(seg)]);
+    if (c.tie == TieForm::Constraint) {
+      // Onto the segment: the tie holds the node where the segment is.
+      report_.largest_projection = std::max(report_.largest_projection, hit.distance);
+      for (int d = 0; d < 3; ++d) {
+        nodes.x[3 * size_t(r) + size_t(d)] = hit.point[d];
+        nodes.x0[3 * size_t(r) + size_t(d)] = hit.point[d];
+        t.offset[d] = 0;
+      }
+    }
+    if (constraint())
+      for (int a = 0; a < 4; ++a) nodes.mass[t.master[a]] += t.weight[a] * nodes.mass[r];
+    ties_.push_back(t);
+    ++report_.tied;
+  }
+  if (!refused.empty()) throw DeckError(std::move(refused));
+}
+
+std::vector<uint32_t> TiedInterface::driven_nodes() const {
+  std::vector<uint32_t> out;
+  if (!constraint()) return out;
+  for (const Tie& t : ties_) out.push_back(t.slave);
+  return out;
+}
+
+void TiedInterface::transfer_forces(NodalArrays& nodes) const {
+  if (!constraint()) return;
+  for (const Tie& t : ties_) {
+    double* fs = &nodes.f[3 * size_t(t.slave)];
+    for (int a = 0; a < 4; ++a) {
+      if (t.weight[a] == 0) continue;
+      double* fm = &nodes.f[3 * size_t(t.master[a])];
+      for (int d = 0; d < 3; ++d) fm[d] += t.weight[a] * fs[d];
+    }
+    fs[0] = fs[1] = fs[2] = 0;
+  }
+}
+
+void TiedInterface::constrain_velocities(NodalArrays& nodes) const {
+  if (!constraint()) return;
+  for (const Tie& t : ties_) {
+    double v[3] = {0, 0, 0};
+    for (int a = 0; a < 4; ++a)
+      for (int d = 0; d < 3; ++d) v[d] += t.weight[a] * nodes.v[3 * size_t(t.master[a]) + size_t(d)];
+    for (int d = 0; d < 3; ++d) {
+      nodes.v[3 * size_t(t.slave) + size_t(d)] = v[d];
+      nodes.a[3 * size_t(t.slave) + size_t(d)] = 0;
+    }
+  }
+}
+
+void TiedInterface::add_spring_forces(NodalArrays& nodes) {
+  current_.clear();
+  resultant_[0] = resultant_[1] = resultant_[2] = 0;
+  if (constraint()) return;
+  for (const Tie& t : ties_) {
+    double F[3];
+    for (int d = 0; d < 3; ++d) {
+      double anchor = t.offset[d];
+      for (int a = 0; a < 4; ++a) anchor += t.weight[a] * nodes.x[3 * size_t(t.master[a]) + size_t(d)];
+      F[d] = -t.stiffness * (nodes.x[3 * size_t(t.slave) + size_t(d)] - anchor);
+    }
+    current_.push_back({t.slave, {F[0], F[1], F[2]}});
+    for (int a = 0; a < 4; ++a)
+      if (t.weight[a] != 0) current_.push_back({t.master[a], {-t.weight[a] * F[0], -t.weight[a] * F[1], -t.weight[a] * F[2]}});
+    for (int d = 0; d < 3; ++d) resultant_[d] += F[d];
+  }
+  for (const Contribution& c : current_)
+    for (int d = 0; d < 3; ++d) nodes.f[3 * size_t(c.row) + size_t(d)] += c.f[d];
+}
+
+double TiedInterface::work(const double* dx) const {
+  double w = 0;
+  for (const auto* list : {&previous_, &current_})
+    for (const Contribution& c : *list)
+      for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
+  return w;
+}
+
+}  // namespace rigkit::solver

@@ -1,0 +1,73 @@
+#pragma once
+// Tied contact (*CONTACT_TIED_NODES_TO_SURFACE, _SURFACE_TO_SURFACE,
+// _SHELL_EDGE_TO_SURFACE and their offset forms).
+//
+// At the start every slave node is projected onto its closest master
+// segment within the tie tolerance (the contact distance of the two
+// thicknesses, and at least 5 % of the segment's size); nodes farther away
+// stay free and are reported. From then on:
+//   - constraint forms: the node keeps its place x_s = sum N_i x_i + d on
+//     the segment (d = 0 without an offset: the node is moved onto the
+//     segment at the start; _CONSTRAINED_OFFSET keeps the initial gap d as
+//     a fixed vector in global axes, so it does not turn with the segment).
+//     Its mass goes to the segment's nodes by the weights N_i, so do its
+//     forces every cycle, and its velocity is sum N_i v_i. Translations only:
+//     a shell slave's rotations stay its own.
+//   - _OFFSET / _BEAM_OFFSET: a penalty spring (the sliding contacts'
+//     stiffness) holds x_s at sum N_i x_i + d; its energy is the interface's.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contact/contact_definition.hpp"
+#include "contact/contact_surface.hpp"
+#include "model/participant.hpp"
+
+namespace rigkit::solver {
+
+struct TieReport {
+  int64_t tied = 0, untied = 0;
+  double largest_projection = 0;  // distance a slave node was moved onto its segment
+  std::vector<int64_t> untied_nodes;  // node IDs (the first few)
+};
+
+class TiedInterface {
+ public:
+  // Projects the slaves at the current coordinates (moving them onto the
+  // segment in the constraint form where `movable` allows) and moves their
+  // masses to the masters. `is_rigid_slave` marks nodes of rigid bodies:
+  // a tied slave on a rigid body is refused (DeckError).
+  TiedInterface(const ContactDefinition& c, ContactSides sides, NodalArrays& nodes,
+                const std::vector<uint8_t>& is_rigid_slave, const std::vector<int64_t>& node_ids);
+  const TieReport& report() const { return report_; }
+  bool constraint() const { return c_.tie != TieForm::Offset; }
+  // Constraint forms.
+  void transfer_forces(NodalArrays& nodes) const;
+  void constrain_velocities(NodalArrays& nodes) const;
+  std::vector<uint32_t> driven_nodes() const;
+  // Offset form: penalty springs at t_n; work over the last step as in PenaltyPass.
+  void add_spring_forces(NodalArrays& nodes);
+  double work(const double* dx_prev) const;
+  void commit_forces() { previous_.swap(current_); }
+  const double* resultant() const { return resultant_; }
+
+ private:
+  struct Tie {
+    uint32_t slave;
+    uint32_t master[4];
+    double weight[4];
+    double offset[3];
+    double stiffness;
+  };
+  const ContactDefinition& c_;
+  std::vector<Tie> ties_;
+  TieReport report_;
+  struct Contribution {
+    uint32_t row;
+    double f[3];
+  };
+  std::vector<Contribution> current_, previous_;
+  double resultant_[3] = {0, 0, 0};
+};
+
+}  // namespace rigkit::solver
