@@ -57,8 +57,9 @@ test: test-cpp test-python
 
 # The main job: the coarse reference vehicle, the four standard trailer
 # lengths built from its 48-ft trailer by the trailer_length recipe, and
-# every deck checked, then run by rigkit's solver for DEMO_RUN_TIME (contacts
-# skipped: not implemented yet) with its verification table, which must pass.
+# every deck checked, then run by rigkit's solver for DEMO_RUN_TIME (ties run;
+# sliding contacts skipped until their initial-penetration handling suits the
+# reference model) with its verification table, which must pass.
 DEMO_RUN_TIME ?= 0.002
 demo: build
 	$(VENV)/bin/rigkit models build --density coarse --out $(BUILD)/demo/reference-model
