@@ -225,13 +225,7 @@ struct Builder {
     } else if (s.kind == SideKind::ShellSet) {
       const ResolvedElements& shells = rm().elements(TableKind::Shell);
       for (uint32_t e : shell_set(s)) {
-        const uint32_t* cn = shells.nodes(e);
-        uint32_t last = cn[0];
-        for (int k = 0; k < 4; ++k) {
-          const uint32_t r = k < shells.stride && cn[k] != kNoNode ? cn[k] : last;
-          surf.nodes.push_back(r);
-          last = r;
-        }
+        append_shell_segment(shells, e, surf);
         src.push_back({TableKind::Shell, e, shells.pid[e]});
       }
     } else {

@@ -65,19 +65,23 @@ SegmentSets segment_sets(const Deck& deck, const ResolvedModel& rm, std::vector<
   return out;
 }
 
+void append_shell_segment(const ResolvedElements& shells, size_t e, SegmentSurface& out) {
+  const uint32_t* c = shells.nodes(e);
+  uint32_t last = c[0];
+  for (int k = 0; k < 4; ++k) {
+    const uint32_t n = k < shells.stride && c[k] != kNoNode ? c[k] : last;
+    out.nodes.push_back(n);
+    last = n;
+  }
+}
+
 SegmentSurface shell_segments(const ResolvedModel& rm, const std::vector<int64_t>& parts,
                               std::vector<SegmentSource>* sources) {
   SegmentSurface s;
   const ResolvedElements& shells = rm.elements(TableKind::Shell);
   for (size_t e = 0; e < shells.size(); ++e) {
     if (!std::binary_search(parts.begin(), parts.end(), shells.pid[e])) continue;
-    const uint32_t* c = shells.nodes(e);
-    uint32_t last = c[0];
-    for (int k = 0; k < 4; ++k) {
-      const uint32_t n = k < shells.stride && c[k] != kNoNode ? c[k] : last;
-      s.nodes.push_back(n);
-      last = n;
-    }
+    append_shell_segment(shells, e, s);
     if (sources) sources->push_back({TableKind::Shell, uint32_t(e), shells.pid[e]});
   }
   return s;

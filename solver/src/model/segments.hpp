@@ -33,6 +33,9 @@ struct SegmentSets {
 };
 SegmentSets segment_sets(const Deck& deck, const ResolvedModel& rm, std::vector<Diagnostic>& problems);
 
+// Appends shell e as a segment (a blank fourth node repeats the third).
+void append_shell_segment(const ResolvedElements& shells, size_t e, SegmentSurface& out);
+
 // Segments of the shells whose part is in `parts` (sorted), in table order;
 // `sources` (if given) gets one entry per segment.
 SegmentSurface shell_segments(const ResolvedModel& rm, const std::vector<int64_t>& parts,
