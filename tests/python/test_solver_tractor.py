@@ -67,13 +67,12 @@ def tractor_deck(tmp_path_factory) -> Path:
     return main
 
 
-def test_the_solver_honours_everything_but_the_contact(tractor_deck):
+def test_the_solver_honours_every_keyword_contact_included(tractor_deck):
     deck = rigkit.Deck.load(str(tractor_deck))
     text = (tractor_deck.parent / "tractor_at_rest.k").read_text()
     assert "*AIRBAG_SIMPLE_PRESSURE_VOLUME" in text and "*LOAD_THERMAL_VARIABLE" in text
     assert rigkit._rigkit.unsupported_keywords(deck, skip_contact=True) == []
-    refused = rigkit._rigkit.unsupported_keywords(deck, skip_contact=False)
-    assert [d["keyword"] for d in refused] == ["*CONTACT_AUTOMATIC_SINGLE_SURFACE_ID"]
+    assert rigkit._rigkit.unsupported_keywords(deck, skip_contact=False) == []
 
 
 def test_the_tractor_runs_50_ms_under_gravity(tractor_deck, tmp_path):
