@@ -90,7 +90,7 @@ void BucketSearch::sort(const double* x, const MasterSegments& m, const SlaveNod
     for (int d = 0; d < 3; ++d) x_master_[3 * i + size_t(d)] = x[3 * size_t(master_rows_[i]) + size_t(d)];
 }
 
-bool BucketSearch::needs_sort(const double* x, const MasterSegments& /*m*/, const SlaveNodes& s) const {
+bool BucketSearch::needs_sort(const double* x, const SlaveNodes& s) const {
   if (sorts_ == 0) return true;
   auto largest = [x](const std::vector<uint32_t>& rows, const std::vector<double>& then) {
     double worst = 0;

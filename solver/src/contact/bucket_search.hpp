@@ -28,7 +28,7 @@ class BucketSearch {
   void sort(const double* x, const MasterSegments& m, const SlaveNodes& s, double margin, Candidates& out);
   // True when the nodes moved far enough since the last sort that a pair
   // now within reach may be missing.
-  bool needs_sort(const double* x, const MasterSegments& m, const SlaveNodes& s) const;
+  bool needs_sort(const double* x, const SlaveNodes& s) const;
   int64_t sorts() const { return sorts_; }
 
  private:

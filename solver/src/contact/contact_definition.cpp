@@ -58,7 +58,6 @@ int64_t int_on(const Record& r, std::string_view card, std::string_view name, in
   const Value* v = on_card(r, card, name);
   return v && !v->is_blank() ? v->as_int(fallback) : fallback;
 }
-Location where_on(const Record& r, std::string_view name) { return r.where(name); }
 
 ContactControls read_controls(const Deck& deck) {
   ContactControls c;
@@ -83,7 +82,7 @@ struct Reader {
   std::vector<Diagnostic> refused;
 
   void refuse(const Record& r, std::string_view field, std::string message) {
-    refused.push_back(Diagnostic{Severity::Error, "unsupported", where_on(r, field), std::move(message)});
+    refused.push_back(Diagnostic{Severity::Error, "unsupported", r.where(field), std::move(message)});
   }
   // A field that must keep its default value because nothing here honours another.
   void require_default(const Record& r, std::string_view card, std::string_view field, double dflt, std::string_view what) {
@@ -162,7 +161,6 @@ struct Reader {
     c.fd = r.is_blank("fd") ? c.fs : r.real("fd", 0);
     if (c.fs < 0) refuse(r, "fs", "FS < 0 (friction from *PART_CONTACT or *DEFINE_FRICTION) is not supported");
     if (c.fs == 2) refuse(r, "fs", "FS = 2 (friction tables) is not supported");
-    if (c.fd == 0 && c.fs > 0 && !r.is_blank("fd")) { /* a written FD = 0 is kinetic friction 0 */ }
     c.dc = r.real("dc", 0);
     c.vc = r.real("vc", 0);
     c.vdc = r.real("vdc", 0);
@@ -171,9 +169,8 @@ struct Reader {
     if (dt == -9999) refuse(r, "dt", "DT = -9999 (activity from a curve given in BT) is not supported");
     c.birth_in_relaxation = bt < 0;
     c.birth = std::abs(bt);
-    c.death_in_relaxation_only = false;
     c.death = dt == 0 ? 1e20 : std::abs(dt);
-    if (dt < 0 && dt != -9999) c.death_in_relaxation_only = true;  // negative: inactive during relaxation
+    c.death_in_relaxation_only = dt < 0;  // negative: inactive during relaxation
 
     // Card 3.
     c.sfs = r.is_blank("sfs") ? 1 : r.real("sfs", 1);
@@ -187,7 +184,6 @@ struct Reader {
     c.sfmt = r.is_blank("sfmt") || r.real("sfmt", 1) == 0 ? 1 : r.real("sfmt", 1);
     c.fsf = r.is_blank("fsf") || r.real("fsf", 1) == 0 ? 1 : r.real("fsf", 1);
     c.vsf = r.is_blank("vsf") || r.real("vsf", 1) == 0 ? 1 : r.real("vsf", 1);
-    if (c.vsf != 1 && c.vdc == 0) { /* VSF scales VDC: nothing to scale */ }
 
     // Optional card A.
     c.soft = int(int_on(r, "card_a", "soft", 0));
@@ -222,34 +218,26 @@ struct Reader {
     if (c.ignore < 0 || c.ignore > 2) refuse(r, "ignore", fmt::format("IGNORE {} is not supported (0, 1, 2 are)", c.ignore));
     require_default(r, "card_c", "igap", 1, "no tensile penalty in the gap");
     require_default(r, "card_c", "dprfac", 0, "no depth-based penalty");
-    require_default(r, "card_c", "dtstif", 0, "SOFT = 1 uses the run's first time step");
+    require_default(r, "card_c", "dtstif", 0, "SOFT = 1 uses the last time step");
     require_default(r, "card_c", "edgek", 0, "no edge stiffness scale");
     require_default(r, "card_c", "flangl", 0, "no flange angle");
     for (const char* card : {"card_d", "card_e", "card_f", "card_g"})
       for (const Card& cd : r.cards()) {
         const CardDef& def = r.definition(cd);
         if (def.name != card) continue;
-        for (size_t k = 0; k < def.fields.size(); ++k) {
-          const FieldDef& f = def.fields[k];
+        for (const FieldDef& f : def.fields) {
           if (f.name == "unused") continue;
           const Value* v = card_value(def, cd, f.name);
           if (!v || v->is_blank()) continue;
-          const double dflt = f.name == "fricsf" ? 1.0 : f.name == "fstol" ? 2.0 : 0.0;
+          const double dflt = f.has_default ? f.default_value : 0.0;  // the schema's default
           if (v->as_real(dflt) != dflt)
             refuse(r, f.name, fmt::format("{} = {} on optional card {} is not supported", f.name, v->as_real(0), card[5]));
         }
       }
-    if (c.tied() && (c.fs != 0 || c.fd != 0)) { /* friction has no meaning on a tie: LS-DYNA ignores it too */ }
   }
 };
 
 }  // namespace
-
-bool is_tied_contact(const KeywordLayout& layout) {
-  const TypeName* t = type_of(layout);
-  return t && (t->kind == ContactKind::TiedNodesToSurface || t->kind == ContactKind::TiedSurfaceToSurface ||
-               t->kind == ContactKind::TiedShellEdgeToSurface);
-}
 
 bool holds_parts_together(const KeywordLayout& layout) {
   for (const std::string& o : layout.options)

@@ -96,7 +96,6 @@ ContactDefinitions read_contacts(const Deck& deck, bool skip_sliding);
 
 // The contact options the solver runs (for the keyword support table).
 bool contact_options_supported(const KeywordLayout& layout, std::string& why);
-bool is_tied_contact(const KeywordLayout& layout);
 // Ties, tiebreaks and spot welds hold a model together: never skipped.
 bool holds_parts_together(const KeywordLayout& layout);
 

@@ -56,7 +56,7 @@ PenaltyPass::PenaltyPass(const ContactDefinition& c, MasterSegments master, Slav
 }
 
 void PenaltyPass::sort_if_needed(const double* x) {
-  if (search_.needs_sort(x, master_, slave_)) search_.sort(x, master_, slave_, margin_, candidates_);
+  if (search_.needs_sort(x, slave_)) search_.sort(x, master_, slave_, margin_, candidates_);
 }
 
 // Which segment a node touches: the one it approached most over the last
@@ -161,7 +161,8 @@ void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
   const double* x = nodes.x.data();
   sort_if_needed(x);
   const size_t ns = slave_.rows.size();
-  std::vector<Hit> hits(ns);
+  std::vector<Hit>& hits = hits_;
+  hits.resize(ns);
   const long long n = (long long)ns;
 #pragma omp parallel for schedule(static) if (ns >= kParallelNodes)
   for (long long i = 0; i < n; ++i) hits[size_t(i)] = closest(x, stage.dx_prev, size_t(i));

@@ -98,6 +98,7 @@ class PenaltyPass {
     double f[3];
   };
   std::vector<Contribution> current_, previous_;
+  std::vector<Hit> hits_;  // this cycle's closest segment of each slave (kept to avoid a per-cycle allocation)
   double resultant_[3] = {0, 0, 0};
   double soft_ratio_ = 0;  // largest SOFT 1 / SOFT 0 stiffness ratio seen
 };

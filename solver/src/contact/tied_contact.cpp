@@ -56,7 +56,6 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
       t.master[a] = m.nodes[4 * size_t(seg) + size_t(a)];
       t.weight[a] = hit.weight[a];
     }
-    if (t.master[3] == t.master[2]) t.weight[3] = 0;  // a triangle: its third node carries the weight once
     for (int d = 0; d < 3; ++d) t.offset[d] = p[d] - hit.point[d];
     t.stiffness = std::min(s.stiffness[i], m.stiffness[size_t(seg)]);
     if (c.tie == TieForm::Constraint) {

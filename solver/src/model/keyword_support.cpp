@@ -115,6 +115,15 @@ struct Checker {
     out.refused.push_back(Diagnostic{Severity::Error, "unsupported", std::move(where), std::move(message)});
   }
 
+  // A contact type or option the contact code does not have: refused with
+  // the reason. Returns whether it refused.
+  bool refuse_contact_type(const Location& where, const std::string& spelling, const KeywordLayout& layout) {
+    std::string why;
+    if (contact_options_supported(layout, why)) return false;
+    refuse(where, fmt::format("{} is not supported by the solver: {}", spelling, why));
+    return true;
+  }
+
   void check_records(KeywordRef ref, const Keyword& kw) {
     const std::string& base = kw.layout->base;
     for (const Record& r : records_of(deck, ref)) {
@@ -219,23 +228,19 @@ struct Checker {
           break;
         case Support::Skipped:
           // A sliding contact: run, unless the caller asked to skip sliding contacts.
-          if (std::string why; !options.skip_contact && !contact_options_supported(*kw.layout, why)) {
-            refuse(where, fmt::format("{} is not supported by the solver: {} (run with skip_contact to run without it)", spelling, why));
-          } else if (options.skip_contact) {
+          if (options.skip_contact) {
             out.skipped.push_back(fmt::format("{} at {}:{}", spelling, where.file, where.line));
             out.approximations.push_back(fmt::format(
                 "{}:{}: {} not run (skip_contact): its parts pass through each other without a force", where.file,
                 where.line, spelling));
+          } else {
+            refuse_contact_type(where, spelling, *kw.layout);
           }
           break;
         case Support::Refused:
           if (kw.kind == SegmentKind::Encrypted) refuse(where, "encrypted block: the solver cannot read it");
           else if (!kw.layout) refuse(where, fmt::format("{} is not known to rigkit's schema, so the solver cannot honour it", spelling));
-          else if (kw.layout->base == "CONTACT") {
-            std::string why;
-            contact_options_supported(*kw.layout, why);
-            refuse(where, fmt::format("{} is not supported by the solver: {}", spelling, why));
-          }
+          else if (kw.layout->base == "CONTACT") refuse_contact_type(where, spelling, *kw.layout);
           else refuse(where, fmt::format("{} is not supported by the solver", spelling));
           break;
       }

@@ -33,7 +33,6 @@ struct ForceStage {
   double t = 0;
   double dt_prev = 0;              // 0 before the first cycle of a phase
   const double* dx_prev = nullptr; // 3 per node
-  bool first_cycle = false;        // the first cycle of the run (initial checks)
 };
 
 class Participant {

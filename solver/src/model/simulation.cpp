@@ -123,7 +123,7 @@ bool Simulation::cycle(const CycleOptions& o) {
   }
   e_.external_work += work;
   // Forces between parts of the model at t_n (contact).
-  const ForceStage stage{o.phase, t_, dt_prev_, dx_prev_.data(), cycles_ == 0};
+  const ForceStage stage{o.phase, t_, dt_prev_, dx_prev_.data()};
   try {
     for (Participant* p : couplings_.participants) p->add_internal(stage, na);
   } catch (const std::exception& e) {
