@@ -120,6 +120,9 @@ py::list contacts_list(const solver::RunResult& r) {
     x["stuck"] = c.stuck;
     x["seconds"] = c.seconds;
     x["search_seconds"] = c.search_seconds;
+    x["edges"] = c.edges;
+    x["beams"] = c.beams;
+    x["initial_edge_overlaps"] = c.initial_edge_overlaps;
     out.append(x);
   }
   return out;

@@ -80,6 +80,10 @@ def contact_lines(contacts: list[dict]) -> list[str]:
         line = f"{name}: {c.get('keyword', '')} as {c.get('form', '')}, {c.get('slave_nodes', 0)} slave nodes"
         if str(c.get("form", "")).startswith("penalty"):
             line += f", {c.get('master_segments', 0)} master segments"
+            if c.get("edges"):
+                line += f", {c['edges']} edges ({c.get('beams', 0)} beams) checked edge to edge"
+                if c.get("initial_edge_overlaps"):
+                    line += f" ({c['initial_edge_overlaps']} pair(s) overlapping at the start, tracked)"
             line += f", {c.get('sorts', 0)} searches, active {c.get('active_cycles', 0)} cycles"
             if c.get("initial_penetrations"):
                 line += (f"; {c['initial_penetrations']} initial penetration(s), largest "

@@ -1,4 +1,4 @@
-// The contact's broad phase by CGAL's box_intersection_d, the one place
+// The contact broad phases by CGAL's box_intersection_d, the one place
 // rigkit compiles CGAL (it is slow to compile). Slave nodes are degenerate
 // boxes; a pair is a candidate when the node lies in the segment's grown
 // box, boundary included (CLOSED topology), as in the bucket sort.
@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "contact/bucket_search.hpp"
+#include "contact/edge_contact.hpp"
 
 namespace rigkit::solver {
 
@@ -42,6 +43,29 @@ void box_intersection_candidates(const double* x, const MasterSegments& m, const
     ++out.offset[pairs[q].first + 1];
   }
   for (size_t i = 0; i < s.rows.size(); ++i) out.offset[i + 1] += out.offset[i];
+}
+
+}  // namespace rigkit::solver
+
+namespace rigkit::solver {
+
+std::vector<std::pair<uint32_t, uint32_t>> overlapping_box_pairs(const std::vector<double>& lo, const std::vector<double>& hi) {
+  std::vector<Box> boxes;
+  boxes.reserve(lo.size() / 3);
+  for (size_t i = 0; i < lo.size() / 3; ++i) {
+    double l[3] = {lo[3 * i], lo[3 * i + 1], lo[3 * i + 2]}, h[3] = {hi[3 * i], hi[3 * i + 1], hi[3 * i + 2]};
+    boxes.emplace_back(l, h, i);
+  }
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  CGAL::box_self_intersection_d(
+      boxes.begin(), boxes.end(),
+      [&](const Box& a, const Box& b) {
+        const auto i = uint32_t(a.handle()), j = uint32_t(b.handle());
+        pairs.emplace_back(std::min(i, j), std::max(i, j));
+      },
+      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
 }
 
 }  // namespace rigkit::solver

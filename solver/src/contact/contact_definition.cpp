@@ -25,6 +25,7 @@ constexpr TypeName kTypes[] = {
     {"AUTOMATIC_ONE_WAY_SURFACE_TO_SURFACE", ContactKind::OneWaySurfaceToSurface, true},
     {"AUTOMATIC_NODES_TO_SURFACE", ContactKind::NodesToSurface, true},
     {"AUTOMATIC_SINGLE_SURFACE", ContactKind::SingleSurface, true},
+    {"AUTOMATIC_GENERAL", ContactKind::General, true},
     {"SURFACE_TO_SURFACE", ContactKind::SurfaceToSurface, false},
     {"ONE_WAY_SURFACE_TO_SURFACE", ContactKind::OneWaySurfaceToSurface, false},
     {"NODES_TO_SURFACE", ContactKind::NodesToSurface, false},
@@ -76,6 +77,18 @@ ContactControls read_controls(const Deck& deck) {
     c.enmass = int(int_on(r, "c1", "enmass", 0));
     c.ignore = int(int_on(r, "c4", "ignore", 0));
     c.frceng = int(int_on(r, "c4", "frceng", 0));
+    c.ssthk = int(int_on(r, "c2", "ssthk", 0));
+    c.tiedprj = int(int_on(r, "c2", "tiedprj", 0));
+    c.sfric = real_on(r, "c3", "sfric", 0);
+    c.dfric = real_on(r, "c3", "dfric", 0);
+    c.edc = real_on(r, "c3", "edc", 0);
+    c.vfc = real_on(r, "c3", "vfc", 0);
+    c.th = real_on(r, "c3", "th", 0);
+    c.th_sf = real_on(r, "c3", "th_sf", 0);
+    c.pen_sf = real_on(r, "c3", "pen_sf", 0);
+    c.spothin = real_on(r, "c4", "spothin", 0);
+    c.swradf = real_on(r, "c5", "swradf", 0);
+    c.shledg = int(int_on(r, "c6", "shledg", 0));
   }
   return c;
 }
@@ -105,6 +118,13 @@ struct Reader {
         refuse(r, "orien", fmt::format("ORIEN {} is not supported (0 and 1 are: segments of part-based surfaces are oriented by their elements)", c.orien));
       if (c.enmass != 0) refuse(r, "enmass", "ENMASS != 0 (mass of eroded nodes kept in contact) is not supported");
       if (c.ignore < 0 || c.ignore > 2) refuse(r, "ignore", fmt::format("IGNORE {} is not supported (0, 1, 2 are)", c.ignore));
+      if (c.ssthk != 0 && c.ssthk != 1) refuse(r, "ssthk", fmt::format("SSTHK {} is not supported (0 and 1 are)", c.ssthk));
+      if (c.tiedprj != 0 && c.tiedprj != 1) refuse(r, "tiedprj", fmt::format("TIEDPRJ {} is not supported (0 and 1 are)", c.tiedprj));
+      if (c.spothin != 0) refuse(r, "spothin", "SPOTHIN != 0 (contact thickness thinned at spot welds) is not supported");
+      if (c.swradf != 0) refuse(r, "swradf", "SWRADF != 0 (spot-weld radius scale for tied contact) is not supported");
+      if (c.shledg != 0) refuse(r, "shledg", "SHLEDG != 0 (square shell edges) is not supported; shell edges are round");
+      if (c.th < 0 || c.th_sf < 0 || c.pen_sf < 0)
+        refuse(r, c.th < 0 ? "th" : c.th_sf < 0 ? "th_sf" : "pen_sf", "negative part contact defaults (TH, TH_SF, PEN_SF) are not supported");
       // FRCENG 0/1 changes only what is reported; the sliding energy is always computed.
     }
   }
@@ -142,13 +162,15 @@ struct Reader {
     if (c.title.empty()) c.title = c.keyword;
     if (has(l, "CONSTRAINED_OFFSET")) c.tie = TieForm::ConstrainedOffset;
     else if (has(l, "OFFSET") || has(l, "BEAM_OFFSET")) c.tie = TieForm::Offset;
+    // *CONTROL_CONTACT TIEDPRJ 1: tied slaves are not projected, so they are held where they are.
+    if (c.tied() && c.tie == TieForm::Constraint && controls.tiedprj == 1) c.tie = TieForm::ConstrainedOffset;
     if (c.tie != TieForm::Constraint && !c.tied())
       refuse(r, "ssid", fmt::format("{}: the offset forms exist only for tied contacts", c.keyword));
 
     c.slave = side(r, "ssid", "sstyp", "sboxid", true);
     if (c.transducer() && r.integer("msid", 0) == 0 && r.integer("mstyp", 0) != 5) {
       c.has_master = false;  // the force on the slave side from every other contact
-    } else if (c.kind == ContactKind::SingleSurface) {
+    } else if (c.single_surface()) {
       if (r.integer("msid", 0) != 0 || r.integer("mstyp", 0) != 0)
         refuse(r, "msid", "single-surface contact has no master side: leave MSID and MSTYP blank");
       c.master = c.slave;
@@ -164,7 +186,9 @@ struct Reader {
     // Card 2.
     c.fs = r.real("fs", 0);
     c.fd = r.is_blank("fd") ? c.fs : r.real("fd", 0);
-    if (c.fs < 0) refuse(r, "fs", "FS < 0 (friction from *PART_CONTACT or *DEFINE_FRICTION) is not supported");
+    c.part_friction = c.fs == -1;
+    if (c.fs < 0 && c.fs != -1) refuse(r, "fs", fmt::format("FS = {} (friction from *DEFINE_FRICTION) is not supported (FS = -1, from *PART_CONTACT, is)", c.fs));
+    if (c.part_friction) c.fs = c.fd = 0;
     if (c.fs == 2) refuse(r, "fs", "FS = 2 (friction tables) is not supported");
     c.dc = r.real("dc", 0);
     c.vc = r.real("vc", 0);
@@ -200,6 +224,15 @@ struct Reader {
         if (real_on(r, "tiebreak", f, 0) != 0)
           refuse(r, f, fmt::format("{} = {} has no effect with tiebreak OPTION 1 (nothing fails); leave it blank", f,
                                    real_on(r, "tiebreak", f, 0)));
+    }
+
+    // _GENERAL's CPARM8 (MPP card): 1 no beam-to-beam pairs of one part, 2 that and spot-weld beams taken in.
+    if (const int64_t cparm8 = int_on(r, "mpp1", "cparm8", 0); cparm8 != 0) {
+      if (c.kind != ContactKind::General || (cparm8 != 1 && cparm8 != 2))
+        refuse(r, "cparm8", fmt::format("CPARM8 = {} is not supported ({})", cparm8,
+                                        c.kind == ContactKind::General ? "1 and 2 are; 10-12 shift edge beams" : "it is for _GENERAL"));
+      c.skip_same_part_beams = true;
+      c.spotweld_beams = cparm8 == 2;
     }
 
     // Optional card A.

@@ -21,6 +21,7 @@ enum class ContactKind : uint8_t {
   OneWaySurfaceToSurface,   // slave nodes against master segments only
   NodesToSurface,           // the same, the slave side given as nodes
   SingleSurface,            // every node against every segment of one surface
+  General,                  // AUTOMATIC_GENERAL: single surface, beams' nodes included, plus beams and free shell edges edge to edge
   TiedNodesToSurface,       // slave nodes held at their place on the master segments
   TiedSurfaceToSurface,     // the same for the nodes of a slave surface
   TiedShellEdgeToSurface,   // the same, rotations tied too (where both sides have them)
@@ -53,6 +54,12 @@ struct ContactControls {  // *CONTROL_CONTACT, what the contacts read of it
   int orien = 1;
   int enmass = 0;
   int frceng = 0;
+  int ssthk = 0;    // single-surface contacts: 0 limits a shell's contact thickness to 0.4 x its shortest edge, 1 takes it whole
+  int tiedprj = 0;  // 1: tied slaves are not projected onto their segments (held where they are)
+  int shledg = 0;
+  double spothin = 0, swradf = 0;
+  // Card 3: the defaults of every part's *PART_CONTACT values.
+  double sfric = 0, dfric = 0, edc = 0, vfc = 0, th = 0, th_sf = 0, pen_sf = 0;
   Location where;
 };
 
@@ -68,6 +75,7 @@ struct ContactDefinition {
   bool has_master = true;  // a force transducer may leave MSID blank
   // Card 2: friction, viscous damping, birth and death.
   double fs = 0, fd = 0, dc = 0, vc = 0, vdc = 0;
+  bool part_friction = false;  // FS = -1: each pair's FS, FD, DC, VC from its master segment's *PART_CONTACT
   double birth = 0, death = 1e20;
   bool death_in_relaxation_only = false;  // DT < 0: inactive during dynamic relaxation
   bool birth_in_relaxation = false;       // BT < 0: birth time followed in relaxation, ignored after it
@@ -83,6 +91,9 @@ struct ContactDefinition {
   // _TIEBREAK OPTION (0: not a tiebreak). 1: a slave node that is in contact
   // at the start, or comes into contact, sticks to its segment for good.
   int tiebreak = 0;
+  // _GENERAL (MPP card CPARM8): exclude beam-to-beam pairs of one part; consider spot-weld beams (ELFORM 9).
+  bool skip_same_part_beams = false, spotweld_beams = false;
+  bool single_surface() const { return kind == ContactKind::SingleSurface || kind == ContactKind::General; }
   bool tied() const {
     return kind == ContactKind::TiedNodesToSurface || kind == ContactKind::TiedSurfaceToSurface ||
            kind == ContactKind::TiedShellEdgeToSurface || kind == ContactKind::Spotweld;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <numbers>
 
 #include "model/deck_records.hpp"
 #include "rigkit/core/affine.hpp"
@@ -138,27 +139,72 @@ struct Builder {
     return rows;
   }
 
+  // *PART_CONTACT's values of a part, *CONTROL_CONTACT card 3's defaults
+  // where it has none (a zero OPTT, SFT or SSF is not given).
+  struct PartContact {
+    double fs = 0, fd = 0, dc = 0, vc = 0, optt = 0, sft = 0, ssf = 1;
+  };
+  tsl::robin_map<int64_t, PartContact> part_contacts;
+  bool part_contacts_read = false;
+  PartContact part_contact(int64_t pid) {
+    if (!part_contacts_read) {
+      part_contacts_read = true;
+      for (const Record& r : records_with_base(deck, "PART"))
+        if (has_option(r.keyword(), "CONTACT") && r.value("pid"))
+          part_contacts[effective_id(deck, r, "pid", "part")] =
+              PartContact{r.real("fs", 0),   r.real("fd", 0),  r.real("dc", 0), r.real("vc", 0),
+                          r.real("optt", 0), r.real("sft", 0), r.real("ssf", 0)};
+    }
+    auto it = part_contacts.find(pid);
+    PartContact p = it != part_contacts.end() ? it->second
+                                              : PartContact{controls.sfric, controls.dfric, controls.edc, controls.vfc, 0, 0, 0};
+    if (!(p.optt > 0)) p.optt = controls.th;
+    if (!(p.sft > 0)) p.sft = controls.th_sf;
+    if (!(p.ssf > 0)) p.ssf = controls.pen_sf > 0 ? controls.pen_sf : 1;
+    return p;
+  }
+
+  // What the contact card says of one side: SST/MST, SLSFAC x SFS/SFM, SFST/SFMT.
+  struct SideFactors {
+    double own_thickness = 0, penalty_scale = 1, thickness_scale = 1;
+  };
+
+  // A shell's contact thickness (see the header for the order of the rules).
+  double contact_thickness(const uint32_t* n, const SegmentSource& src, int64_t pid, const SideFactors& f) {
+    const PartContact pc = part_contact(pid);
+    double t = shell_thickness(src.element, src.part) * (pc.sft > 0 ? pc.sft : f.thickness_scale);
+    if (c.single_surface() && controls.ssthk == 0) {
+      double shortest = kInf;
+      for (int a = 0; a < 4; ++a) {
+        const uint32_t p = n[a], q = n[(a + 1) % 4];
+        if (p != q) shortest = std::min(shortest, norm(sub(at(x0(), p), at(x0(), q))));
+      }
+      t = std::min(t, 0.4 * shortest);
+    }
+    if (f.own_thickness > 0) t = f.own_thickness;
+    if (pc.optt > 0) t = pc.optt;
+    return t;
+  }
+
   // Adds one segment with its thickness and stiffness.
-  void add(MasterSegments& out, const uint32_t* n, const SegmentSource& src, double own_thickness, double scale,
-           double thickness_scale, const Location& where) {
+  void add(MasterSegments& out, const uint32_t* n, const SegmentSource& src, const SideFactors& f, const Location& where) {
     const V3 a = at(x0(), n[0]), b = at(x0(), n[1]), cc = at(x0(), n[2]), d = at(x0(), n[3]);
     const double area = 0.5 * norm(cross(sub(cc, a), sub(d, b)));
     const double d13 = norm(sub(cc, a)), d24 = n[3] == n[2] ? norm(sub(cc, b)) : norm(sub(d, b));
     const double diag = std::max(d13, d24);
     double k = 0, half = 0;
     bool solid = false;
+    int64_t pid = src.part;
+    if (pid == 0 && !model.node_parts[n[0]].empty()) pid = model.node_parts[n[0]].front();  // *SET_SEGMENT: the part at its first node
+    const double scale = f.penalty_scale * (pid != 0 ? part_contact(pid).ssf : 1.0);
     if (src.table == TableKind::Solid) {
       solid = true;
       const double v = solid_volume(src.element);
       k = v > 0 ? scale * bulk(src.part, where) * area * area / v : 0;
     } else {
-      int64_t pid = src.part;
-      if (pid == 0 && !model.node_parts[n[0]].empty()) pid = model.node_parts[n[0]].front();  // *SET_SEGMENT: the part at its first node
       k = diag > 0 && pid != 0 ? scale * bulk(pid, where) * area / diag : 0;
-      if (src.table == TableKind::Shell && thickness_counts(src.part))
-        half = 0.5 * thickness_scale * (own_thickness > 0 ? own_thickness : shell_thickness(src.element, src.part));
-      else if (own_thickness > 0)
-        half = 0.5 * thickness_scale * own_thickness;
+      if (src.table == TableKind::Shell && thickness_counts(src.part)) half = 0.5 * contact_thickness(n, src, src.part, f);
+      else if (f.own_thickness > 0) half = 0.5 * f.own_thickness;
     }
     if (!(area > 0)) return;  // a collapsed segment cannot be touched
     out.nodes.insert(out.nodes.end(), n, n + 4);
@@ -166,6 +212,11 @@ struct Builder {
     out.stiffness.push_back(k);
     out.size.push_back(std::min(d13, d24));
     out.solid.push_back(solid ? 1 : 0);
+    out.part.push_back(pid);
+    if (c.part_friction) {
+      const PartContact pc = pid != 0 ? part_contact(pid) : PartContact{};
+      out.friction.insert(out.friction.end(), {pc.fs, pc.fd, pc.dc, pc.vc});
+    }
   }
 
   // A *DEFINE_BOX is written in its file's frame: the point is taken there.
@@ -204,7 +255,7 @@ struct Builder {
     }
   }
 
-  MasterSegments segments_of(const ContactSide& s, double own_thickness, double scale, double thickness_scale) {
+  MasterSegments segments_of(const ContactSide& s, const SideFactors& f) {
     MasterSegments out;
     SegmentSurface surf;
     std::vector<SegmentSource> src;
@@ -246,14 +297,14 @@ struct Builder {
         }
         if (!in_box(s.box, mid, s.where)) continue;
       }
-      add(out, n, src[k], own_thickness, scale, thickness_scale, s.where);
+      add(out, n, src[k], f, s.where);
     }
     return out;
   }
 
   // The nodes of a side: a node set's members, or the nodes of its segments
   // (each with the largest half-thickness and the smallest stiffness around it).
-  SlaveNodes nodes_of(const ContactSide& s, const MasterSegments& segs, double own_thickness, double thickness_scale) {
+  SlaveNodes nodes_of(const ContactSide& s, const MasterSegments& segs, const SideFactors& f) {
     SlaveNodes out;
     if (s.kind == SideKind::NodeSet) {
       const auto* members = sets.node_set(s.id);
@@ -269,7 +320,7 @@ struct Builder {
         }
         if (!in_box(s.box, at(x0(), *row), s.where)) continue;
         out.rows.push_back(*row);
-        out.half_thickness.push_back(0.5 * thickness_scale * own_thickness);
+        out.half_thickness.push_back(0.5 * f.own_thickness);
         out.stiffness.push_back(kInf);
         out.area_share.push_back(1.0);
       }
@@ -296,6 +347,84 @@ struct Builder {
     }
     return out;
   }
+
+  // _GENERAL: the side's beams (as capsules, and their nodes as slave
+  // nodes) and its shells' free edges, with the node pairs one segment edge
+  // or beam apart.
+  void add_beams_and_edges(const ContactSide& s, const SideFactors& f, const MasterSegments& segs, SlaveNodes& slave,
+                           ContactEdges& edges, int64_t& beam_count) {
+    auto key = [](uint32_t p, uint32_t q) { return (uint64_t(std::min(p, q)) << 32) | std::max(p, q); };
+    tsl::robin_map<uint64_t, uint32_t> shell_uses;
+    std::vector<std::pair<uint64_t, uint32_t>> order;  // edge, its first segment (in segment order: deterministic)
+    for (size_t k = 0; k < segs.size_count(); ++k) {
+      const uint32_t* n = &segs.nodes[4 * k];
+      for (int a = 0; a < 4; ++a) {
+        const uint32_t p = n[a], q = n[(a + 1) % 4];
+        if (p == q) continue;
+        auto [it, fresh] = shell_uses.try_emplace(key(p, q), 0u);
+        if (fresh) {
+          order.emplace_back(key(p, q), uint32_t(k));
+          edges.mesh_links.insert(edges.mesh_links.end(), {p, q});
+        }
+        if (!segs.solid[k]) ++it.value();
+      }
+    }
+    for (const auto& [e, k] : order) {
+      if (shell_uses.at(e) != 1 || segs.solid[k]) continue;
+      edges.nodes.insert(edges.nodes.end(), {uint32_t(e >> 32), uint32_t(e & 0xffffffffu)});
+      edges.radius.push_back(segs.half_thickness[k]);
+      edges.stiffness.push_back(segs.stiffness[k]);
+      edges.part.push_back(segs.part[k]);
+      edges.beam.push_back(0);
+    }
+    if (s.kind != SideKind::Part && s.kind != SideKind::PartSet && s.kind != SideKind::All && s.kind != SideKind::ExemptPartSet)
+      return;
+    const std::vector<int64_t> parts = parts_of(s);
+    const ResolvedElements& beams = rm().elements(TableKind::Beam);
+    tsl::robin_map<uint32_t, uint32_t> slot;
+    for (size_t i = 0; i < slave.rows.size(); ++i) slot.emplace(slave.rows[i], uint32_t(i));
+    for (size_t e = 0; e < beams.size(); ++e) {
+      const int64_t pid = beams.pid[e];
+      if (!std::binary_search(parts.begin(), parts.end(), pid)) continue;
+      const ResolvedPart* part = rm().part(pid);
+      const ResolvedSection* sec = part ? rm().section(part->section_id) : nullptr;
+      if (!sec || sec->elform == 6) continue;              // discrete beams are springs, not bodies
+      if (sec->elform == 9 && !c.spotweld_beams) continue;  // spot-weld beams only with CPARM8 = 2 (as LS-DYNA)
+      const double area = 0.5 * (sec->area[0] + sec->area[1]);
+      if (!(area > 0)) {
+        problem(s.where, fmt::format("beam part {} has no cross-section area ({}), so its contact radius is undefined", pid,
+                                     sec->area_missing));
+        continue;
+      }
+      const uint32_t p = beams.nodes(e)[0], q = beams.nodes(e)[1];
+      const double length = norm(sub(at(x0(), p), at(x0(), q)));
+      if (!(length > 0)) continue;
+      const PartContact pc = part_contact(pid);
+      // The radius of a circle of the section's area (OPTT: the contact diameter).
+      const double radius = pc.optt > 0 ? 0.5 * pc.optt : std::sqrt(area / std::numbers::pi) * (pc.sft > 0 ? pc.sft : f.thickness_scale);
+      const double k = f.penalty_scale * pc.ssf * bulk(pid, s.where) * area / length;
+      ++beam_count;
+      edges.nodes.insert(edges.nodes.end(), {p, q});
+      edges.radius.push_back(radius);
+      edges.stiffness.push_back(k);
+      edges.part.push_back(pid);
+      edges.beam.push_back(1);
+      edges.mesh_links.insert(edges.mesh_links.end(), {p, q});
+      slave.links.insert(slave.links.end(), {p, q});
+      for (uint32_t r : {p, q}) {
+        auto [it, fresh] = slot.try_emplace(r, uint32_t(slave.rows.size()));
+        if (fresh) {
+          slave.rows.push_back(r);
+          slave.half_thickness.push_back(radius);
+          slave.stiffness.push_back(k);
+          slave.area_share.push_back(1.0);
+        } else {
+          slave.half_thickness[it->second] = std::max(slave.half_thickness[it->second], radius);
+          slave.stiffness[it->second] = std::min(slave.stiffness[it->second], k);
+        }
+      }
+    }
+  }
 };
 
 }  // namespace
@@ -303,8 +432,8 @@ struct Builder {
 std::vector<uint32_t> side_node_rows(const Deck& deck, const Model& model, const SetIndex& sets, const ContactDefinition& c,
                                      const ContactControls& controls, const ContactSide& side) {
   Builder b{deck, model, sets, c, controls, {}, {}};
-  const MasterSegments segs = b.segments_of(side, 0, 1, 1);
-  std::vector<uint32_t> rows = b.nodes_of(side, segs, 0, 1).rows;
+  const MasterSegments segs = b.segments_of(side, {});
+  std::vector<uint32_t> rows = b.nodes_of(side, segs, {}).rows;
   if (b.problems.empty() && rows.empty()) b.problem(side.where, "the side has no nodes");
   if (!b.problems.empty()) throw DeckError(std::move(b.problems));
   std::sort(rows.begin(), rows.end());
@@ -315,14 +444,16 @@ ContactSides build_sides(const Deck& deck, const Model& model, const SetIndex& s
                          const ContactControls& controls) {
   Builder b{deck, model, sets, c, controls, {}, {}};
   ContactSides out;
-  const double fs = controls.slsfac * c.sfs, fm = controls.slsfac * c.sfm;
-  out.master = b.segments_of(c.master, c.mst, fm, c.sfmt);
-  MasterSegments slave_side = b.segments_of(c.slave, c.sst, fs, c.sfst);
-  out.slave = b.nodes_of(c.slave, slave_side, c.sst, c.sfst);
-  if (c.two_way()) out.master_nodes = b.nodes_of(c.master, out.master, c.mst, c.sfmt);
+  const Builder::SideFactors fs{c.sst, controls.slsfac * c.sfs, c.sfst}, fm{c.mst, controls.slsfac * c.sfm, c.sfmt};
+  out.master = b.segments_of(c.master, fm);
+  MasterSegments slave_side = b.segments_of(c.slave, fs);
+  out.slave = b.nodes_of(c.slave, slave_side, fs);
+  if (c.kind == ContactKind::General) b.add_beams_and_edges(c.slave, fs, out.master, out.slave, out.edges, out.beams);
+  if (c.two_way()) out.master_nodes = b.nodes_of(c.master, out.master, fm);
   if (c.two_way() || c.tied()) out.slave_segments = std::move(slave_side);
   if (b.problems.empty()) {
-    if (out.master.size_count() == 0) b.problem(c.master.where, "the master side has no segments");
+    // _GENERAL may be beams only: they meet edge to edge.
+    if (out.master.size_count() == 0 && out.edges.size() == 0) b.problem(c.master.where, "the master side has no segments");
     if (out.slave.rows.empty()) b.problem(c.slave.where, "the slave side has no nodes");
   }
   if (!b.problems.empty()) throw DeckError(std::move(b.problems));

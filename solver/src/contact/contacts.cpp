@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <tuple>
 #include <fmt/format.h>
 
 #include "model/simulation.hpp"
@@ -79,8 +80,14 @@ std::unique_ptr<Contacts> Contacts::build(const Deck& deck, Model& model, const 
                                           d.id, d.title)});
         continue;
       }
-      const bool single = d.kind == ContactKind::SingleSurface;
-      it.passes.push_back(std::make_unique<PenaltyPass>(d, std::move(sides.master), std::move(sides.slave), single));
+      if (sides.master.size_count() > 0)
+        it.passes.push_back(std::make_unique<PenaltyPass>(d, std::move(sides.master), std::move(sides.slave), d.single_surface()));
+      if (d.kind == ContactKind::General && sides.edges.size() > 0) {
+        it.beams = sides.beams;
+        it.edges = std::make_unique<EdgePass>(d, std::move(sides.edges));
+        it.edges->skip_same_rigid_body(rigid_body);
+        std::tie(it.initial_edge_overlaps, it.largest_initial_edge_overlap) = it.edges->initial_check(model.nodes.x.data());
+      }
       if (d.two_way())
         it.passes.push_back(std::make_unique<PenaltyPass>(d, std::move(sides.slave_segments), std::move(sides.master_nodes), false));
       for (auto& p : it.passes) {
@@ -101,18 +108,34 @@ std::unique_ptr<Contacts> Contacts::build(const Deck& deck, Model& model, const 
 
   // What the run does differently from LS-DYNA, once per run.
   bool any_sliding = false, any_offset_tie = false, any_single = false, any_soft = false, any_plain_spotweld = false;
+  bool any_general = false, any_part_friction = false;
   for (const Interface& f : out->interfaces_) {
     any_plain_spotweld |= f.def.kind == ContactKind::Spotweld && f.def.keyword.find("WITH_TORSION") == std::string::npos;
     any_sliding |= !f.def.tied();
     any_offset_tie |= f.def.tied() && f.def.tie == TieForm::ConstrainedOffset;
-    any_single |= f.def.kind == ContactKind::SingleSurface;
+    any_single |= f.def.single_surface();
+    any_general |= f.def.kind == ContactKind::General;
+    any_part_friction |= f.def.part_friction;
     any_soft |= f.def.soft == 1;
   }
   if (any_sliding)
     approximations.push_back(
-        "contact: node-to-segment penalty only (no segment-to-segment or edge-to-edge check), so an edge can pass "
-        "through an edge or a segment larger than the nodes around it without a force; a node is let go past the "
-        "depth limit (the far face of a shell's contact thickness, or half a solid face's size beyond it)");
+        any_general ? "contact: node-to-segment penalty, and edge to edge only in _GENERAL (beams and free shell edges), so "
+                      "elsewhere an edge can pass through an edge, and anywhere the middle of a beam or a free edge through a "
+                      "segment larger than the nodes around it, without a force; a node is let go past the depth limit (the "
+                      "far face of a shell's contact thickness, or half a solid face's size beyond it)"
+                    : "contact: node-to-segment penalty only (no segment-to-segment or edge-to-edge check), so an edge can pass "
+                      "through an edge or a segment larger than the nodes around it without a force; a node is let go past the "
+                      "depth limit (the far face of a shell's contact thickness, or half a solid face's size beyond it)");
+  if (any_general)
+    approximations.push_back(
+        "_AUTOMATIC_GENERAL: a beam's contact radius is that of a circle of its section's area (OPTT on *PART_CONTACT gives "
+        "the diameter instead), its stiffness SLSFAC SFS K A / L; edge-to-edge friction has no stick spring (it only "
+        "opposes the sliding velocity, at most mu f_n); edges that overlap at the start are tracked, as IGNORE tracks "
+        "nodes; discrete beams (ELFORM 6) are left out, spot-weld beams (ELFORM 9) too unless CPARM8 = 2");
+  if (any_part_friction)
+    approximations.push_back(
+        "contact FS = -1: a pair's friction is its master segment's part's (*PART_CONTACT); the slave's part is not consulted");
   if (any_single)
     approximations.push_back(
         "single-surface contact: a node is not checked against the segments that share a node with the segments "
@@ -143,6 +166,9 @@ std::unique_ptr<Contacts> Contacts::build(const Deck& deck, Model& model, const 
           "contact {} ({}): {} of {} slave nodes are not tied (no master segment within the tie tolerance), e.g. node {}",
           f.def.id, f.def.title, f.tie->report().untied, f.tie->report().untied + f.tie->report().tied, list));
     }
+    if (f.initial_edge_overlaps > 0)
+      approximations.push_back(fmt::format("contact {} ({}): {} edge pairs overlap at the start, the largest by {:.4g}; tracked",
+                                           f.def.id, f.def.title, f.initial_edge_overlaps, f.largest_initial_edge_overlap));
     if (f.initial.count > 0)
       approximations.push_back(fmt::format(
           "contact {} ({}): {} initial penetrations, the largest {:.4g} at node {}; {}", f.def.id, f.def.title,
@@ -184,6 +210,13 @@ void Contacts::add_internal(const ForceStage& stage, NodalArrays& nodes) {
         // force on the slave side is minus its slave resultant.
         const double sign = &p == &f.passes.front() ? 1.0 : -1.0;
         for (int d = 0; d < 3; ++d) f.force[d] += sign * p->resultant()[d];
+      }
+      if (f.edges) {
+        if (on) f.edges->add_forces(stage, nodes);
+        else f.edges->clear_forces();
+        f.energy -= f.edges->work(stage.dx_prev);
+        f.edges->commit_forces();
+        for (int d = 0; d < 3; ++d) f.force[d] += f.edges->resultant()[d];
       }
     }
     if (on) ++f.active_cycles;
@@ -292,7 +325,7 @@ std::vector<ContactSummary> Contacts::summaries() const {
       s.form = "force transducer";
       for (uint8_t x : f.in_slave) s.slave_nodes += x;
     } else {
-      s.form = f.passes.size() == 2 ? "penalty (two-way)" : "penalty";
+      s.form = f.passes.size() == 2 ? "penalty (two-way)" : f.edges ? "penalty (nodes to segments, edges to edges)" : "penalty";
       for (const auto& p : f.passes) {
         s.slave_nodes += int64_t(p->slaves());
         s.master_segments += int64_t(p->segments());
@@ -300,6 +333,13 @@ std::vector<ContactSummary> Contacts::summaries() const {
         s.soft_stiffness_ratio = std::max(s.soft_stiffness_ratio, p->largest_soft_stiffness_ratio());
         s.stuck += p->stuck();
         s.search_seconds += p->search_seconds();
+      }
+      if (f.edges) {
+        s.edges = int64_t(f.edges->size());
+        s.beams = f.beams;
+        s.sorts += f.edges->sorts();
+        s.search_seconds += f.edges->search_seconds();
+        s.initial_edge_overlaps = f.initial_edge_overlaps;
       }
       s.initial_penetrations = f.initial.count;
       s.nodes_moved = f.initial.moved;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "contact/contact_definition.hpp"
+#include "contact/edge_contact.hpp"
 #include "contact/penalty_contact.hpp"
 #include "contact/tied_contact.hpp"
 #include "model/model.hpp"
@@ -52,6 +53,10 @@ class Contacts : public Participant {
   struct Interface {
     ContactDefinition def;
     std::vector<std::unique_ptr<PenaltyPass>> passes;  // one, or two for a two-way contact
+    std::unique_ptr<EdgePass> edges;                   // _GENERAL: beams and free shell edges
+    int64_t beams = 0;
+    int64_t initial_edge_overlaps = 0;
+    double largest_initial_edge_overlap = 0;
     std::unique_ptr<TiedInterface> tie;
     InitialPenetrations initial;
     std::vector<uint8_t> in_slave, in_master;  // force transducer: its sides' nodes (per node row)

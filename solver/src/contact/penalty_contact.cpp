@@ -40,6 +40,17 @@ PenaltyPass::PenaltyPass(const ContactDefinition& c, MasterSegments master, Slav
         for (int b = 0; b < 4; ++b) around[it->second].push_back(n[b]);
       }
     }
+    // A beam's other node (_GENERAL) and what lies around it are the node's neighbourhood too.
+    if (!slave_.links.empty()) {
+      const std::vector<std::vector<uint32_t>> own = around;
+      for (size_t q = 0; q + 1 < slave_.links.size(); q += 2) {
+        const uint32_t a = slot.at(slave_.links[q]), b = slot.at(slave_.links[q + 1]);
+        around[a].push_back(slave_.rows[b]);
+        around[a].insert(around[a].end(), own[b].begin(), own[b].end());
+        around[b].push_back(slave_.rows[a]);
+        around[b].insert(around[b].end(), own[a].begin(), own[a].end());
+      }
+    }
     ring_offset_.assign(ns + 1, 0);
     for (size_t i = 0; i < ns; ++i) {
       auto& v = around[i];
@@ -189,15 +200,80 @@ InitialPenetrations PenaltyPass::initial_check(NodalArrays& nodes, const std::ve
 
 // The pair's penalty stiffness: the smaller of node and segment (PENOPT 1),
 // raised by SOFT 1 to 0.5 SOFSCL m / dt^2; 0 when neither gives one.
-double PenaltyPass::pair_stiffness(size_t i, uint32_t seg, double m_slave, double m_master, double dt) {
+// `soft_ratio` gets the largest SOFT 1 / SOFT 0 ratio seen.
+double PenaltyPass::pair_stiffness(size_t i, uint32_t seg, double m_slave, double m_master, double dt, double& soft_ratio) const {
   double k = std::min(slave_.stiffness[i], master_.stiffness[seg]);
   if (c_.soft == 1 && dt > 0) {
     const double m = std::min(m_slave, m_master);
     const double soft = 0.5 * c_.sofscl * m / (dt * dt);
-    if (std::isfinite(k) && k > 0) soft_ratio_ = std::max(soft_ratio_, soft / k);
+    if (std::isfinite(k) && k > 0) soft_ratio = std::max(soft_ratio, soft / k);
     k = std::isfinite(k) ? std::max(k, soft) : soft;
   }
   return std::isfinite(k) && k > 0 ? k : 0.0;
+}
+
+// Slave i's force F from its hit, and its own state for the next cycle
+// (side, segment, tracked penetration, friction spring): it touches nothing
+// that another slave touches, so slaves respond in parallel. False: no force.
+bool PenaltyPass::respond(size_t i, const Hit& h, const NodalArrays& nodes, double dt, double F[3], double& soft_ratio) {
+  double* ft = &tangential_[3 * i];
+  segment_[i] = h.segment;
+  if (h.segment < 0) {
+    side_[i] = 0;
+    initial_[i] = 0;
+    ft[0] = ft[1] = ft[2] = 0;
+    return false;
+  }
+  const uint32_t r = slave_.rows[i];
+  const uint32_t* seg = &master_.nodes[4 * size_t(h.segment)];
+  // Tracked initial penetration (IGNORE 1, 2): only what goes deeper pushes;
+  // as the node backs out the tracked depth follows it.
+  initial_[i] = std::min(initial_[i], h.penetration);
+  const double pen = h.penetration - initial_[i];
+  side_[i] = h.side;  // which side of the segment it touches, for the next cycle
+  double m_master = 0;
+  for (int a = 0; a < 4; ++a) m_master += h.weight[a] * nodes.mass[seg[a]];
+  const double m_slave = nodes.mass[r];
+  const double k = pair_stiffness(i, uint32_t(h.segment), m_slave, m_master, dt, soft_ratio);
+  if (!(k > 0)) return false;
+  double vrel[3];
+  for (int d = 0; d < 3; ++d) {
+    double vm = 0;
+    for (int a = 0; a < 4; ++a) vm += h.weight[a] * nodes.v[3 * size_t(seg[a]) + size_t(d)];
+    vrel[d] = nodes.v[3 * size_t(r) + size_t(d)] - vm;
+  }
+  const double vn = vrel[0] * h.normal[0] + vrel[1] * h.normal[1] + vrel[2] * h.normal[2];
+  double fn = k * pen;
+  if (c_.vdc > 0 && m_slave > 0 && m_master > 0) {
+    const double mstar = m_slave * m_master / (m_slave + m_master);
+    const double c = c_.vdc / 100 * 2 * std::sqrt(k * mstar);
+    fn -= c * vn;
+  }
+  fn = std::max(fn, 0.0);
+  for (int d = 0; d < 3; ++d) F[d] = fn * h.normal[d];
+  const bool part_friction = !master_.friction.empty();
+  if (c_.fs > 0 || c_.fd > 0 || part_friction) {
+    double vt[3], t0[3];
+    const double ftn = ft[0] * h.normal[0] + ft[1] * h.normal[1] + ft[2] * h.normal[2];
+    for (int d = 0; d < 3; ++d) {
+      vt[d] = vrel[d] - vn * h.normal[d];
+      t0[d] = ft[d] - ftn * h.normal[d] - k * vt[d] * dt;  // the stick spring, in the current tangent plane
+    }
+    const double speed = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    // FS, FD, DC, VC: the contact's, or (FS = -1) the master segment's part's.
+    const double* pf = part_friction ? &master_.friction[4 * size_t(h.segment)] : nullptr;
+    const double fs = pf ? pf[0] : c_.fs, fd = pf ? pf[1] : c_.fd, dc = pf ? pf[2] : c_.dc, vc = pf ? pf[3] : c_.vc;
+    const double mu = c_.fsf * (fd + (fs - fd) * std::exp(-dc * speed));
+    double limit = mu * fn;
+    if (vc > 0) limit = std::min(limit, c_.vsf * vc * master_area(size_t(h.segment), nodes.x.data()));
+    const double mag = std::sqrt(t0[0] * t0[0] + t0[1] * t0[1] + t0[2] * t0[2]);
+    const double scale = mag > limit && mag > 0 ? limit / mag : 1.0;
+    for (int d = 0; d < 3; ++d) {
+      ft[d] = scale * t0[d];
+      F[d] += ft[d];
+    }
+  }
+  return true;
 }
 
 void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
@@ -206,78 +282,40 @@ void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
   sort_if_needed(x);
   search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const size_t ns = slave_.rows.size();
-  std::vector<Hit>& hits = hits_;
-  hits.resize(ns);
+  hits_.resize(ns);
+  forces_.resize(ns);
+  const double dt = stage.dt_prev;
   const long long n = (long long)ns;
-#pragma omp parallel for schedule(static) if (ns >= kParallelNodes)
-  for (long long i = 0; i < n; ++i)
-    hits[size_t(i)] = !stuck_.empty() && stuck_[size_t(i)].segment >= 0 ? Hit{} : closest(x, stage.dx_prev, size_t(i));
+  // Each slave's search and response are its own; the scatter below runs in
+  // slave order, so the sums are the same on any number of threads.
+  const bool tiebreak = !stuck_.empty();
+  double soft_ratio = soft_ratio_;
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : soft_ratio) if (ns >= kParallelContactNodes)
+  for (long long q = 0; q < n; ++q) {
+    const size_t i = size_t(q);
+    if (tiebreak && stuck_[i].segment >= 0) continue;
+    hits_[i] = closest(x, stage.dx_prev, i);
+    forces_[i].active = !tiebreak && respond(i, hits_[i], nodes, dt, forces_[i].f, soft_ratio);
+  }
+  soft_ratio_ = soft_ratio;
 
   current_.clear();
   touches_.clear();
   resultant_[0] = resultant_[1] = resultant_[2] = 0;
-  const double dt = stage.dt_prev;
-  const bool friction = c_.fs > 0 || c_.fd > 0;
   for (size_t i = 0; i < ns; ++i) {
-    if (!stuck_.empty() && stuck_[i].segment >= 0) {
-      hold_stuck(i, nodes, dt);
-      continue;
+    if (tiebreak) {
+      // Tiebreak: a stuck node is held; one that touches may stick (serial: it counts what sticks).
+      if (stuck_[i].segment >= 0) {
+        hold_stuck(i, nodes, dt);
+        continue;
+      }
+      forces_[i].active = respond(i, hits_[i], nodes, dt, forces_[i].f, soft_ratio_);
     }
-    const Hit& h = hits[i];
-    double* ft = &tangential_[3 * i];
-    segment_[i] = h.segment;
-    if (h.segment < 0) {
-      side_[i] = 0;
-      initial_[i] = 0;
-      ft[0] = ft[1] = ft[2] = 0;
-      continue;
-    }
+    if (!forces_[i].active) continue;
+    const Hit& h = hits_[i];
+    const double* F = forces_[i].f;
     const uint32_t r = slave_.rows[i];
     const uint32_t* seg = &master_.nodes[4 * size_t(h.segment)];
-    // Tracked initial penetration (IGNORE 1, 2): only what goes deeper pushes;
-    // as the node backs out the tracked depth follows it.
-    initial_[i] = std::min(initial_[i], h.penetration);
-    const double pen = h.penetration - initial_[i];
-    side_[i] = h.side;  // which side of the segment it touches, for the next cycle
-    double m_master = 0;
-    for (int a = 0; a < 4; ++a) m_master += h.weight[a] * nodes.mass[seg[a]];
-    const double m_slave = nodes.mass[r];
-    const double k = pair_stiffness(i, uint32_t(h.segment), m_slave, m_master, dt);
-    if (!(k > 0)) continue;
-    double vrel[3];
-    for (int d = 0; d < 3; ++d) {
-      double vm = 0;
-      for (int a = 0; a < 4; ++a) vm += h.weight[a] * nodes.v[3 * size_t(seg[a]) + size_t(d)];
-      vrel[d] = nodes.v[3 * size_t(r) + size_t(d)] - vm;
-    }
-    const double vn = vrel[0] * h.normal[0] + vrel[1] * h.normal[1] + vrel[2] * h.normal[2];
-    double fn = k * pen;
-    if (c_.vdc > 0 && m_slave > 0 && m_master > 0) {
-      const double mstar = m_slave * m_master / (m_slave + m_master);
-      const double c = c_.vsf * c_.vdc / 100 * 2 * std::sqrt(k * mstar);
-      fn -= c * vn;
-    }
-    fn = std::max(fn, 0.0);
-    double F[3];
-    for (int d = 0; d < 3; ++d) F[d] = fn * h.normal[d];
-    if (friction) {
-      double vt[3], t0[3];
-      const double ftn = ft[0] * h.normal[0] + ft[1] * h.normal[1] + ft[2] * h.normal[2];
-      for (int d = 0; d < 3; ++d) {
-        vt[d] = vrel[d] - vn * h.normal[d];
-        t0[d] = ft[d] - ftn * h.normal[d] - k * vt[d] * dt;  // the stick spring, in the current tangent plane
-      }
-      const double speed = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
-      const double mu = c_.fsf * (c_.fd + (c_.fs - c_.fd) * std::exp(-c_.dc * speed));
-      double limit = mu * fn;
-      if (c_.vc > 0) limit = std::min(limit, c_.vc * master_area(size_t(h.segment), x));
-      const double mag = std::sqrt(t0[0] * t0[0] + t0[1] * t0[1] + t0[2] * t0[2]);
-      const double scale = mag > limit && mag > 0 ? limit / mag : 1.0;
-      for (int d = 0; d < 3; ++d) {
-        ft[d] = scale * t0[d];
-        F[d] += ft[d];
-      }
-    }
     current_.push_back({r, {F[0], F[1], F[2]}});
     touches_.push_back({r, uint32_t(h.segment), {F[0], F[1], F[2]}});
     for (int a = 0; a < 4; ++a) {
@@ -285,7 +323,7 @@ void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
       current_.push_back({seg[a], {-h.weight[a] * F[0], -h.weight[a] * F[1], -h.weight[a] * F[2]}});
     }
     for (int d = 0; d < 3; ++d) resultant_[d] += F[d];
-    if (!stuck_.empty()) stick_on_contact(i, h, x);
+    if (tiebreak) stick_on_contact(i, h, x);
   }
   for (const Contribution& c : current_)
     for (int d = 0; d < 3; ++d) nodes.f[3 * size_t(c.row) + size_t(d)] += c.f[d];

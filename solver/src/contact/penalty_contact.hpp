@@ -100,7 +100,8 @@ class PenaltyPass {
   void add_stuck_force(const double* x, size_t i, double k);
   void stick_on_contact(size_t i, const Hit& hit, const double* x);
   void hold_stuck(size_t i, NodalArrays& nodes, double dt);
-  double pair_stiffness(size_t i, uint32_t k, double m_slave, double m_master, double dt);
+  double pair_stiffness(size_t i, uint32_t k, double m_slave, double m_master, double dt, double& soft_ratio) const;
+  bool respond(size_t i, const Hit& hit, const NodalArrays& nodes, double dt, double F[3], double& soft_ratio);
   void sort_if_needed(const double* x);
   double master_area(size_t k, const double* x) const;
 
@@ -125,6 +126,11 @@ class PenaltyPass {
   std::vector<Contribution> current_, previous_;
   std::vector<Touch> touches_;
   std::vector<Hit> hits_;
+  struct SlaveForce {
+    bool active = false;
+    double f[3] = {0, 0, 0};
+  };
+  std::vector<SlaveForce> forces_;  // this cycle's force on each slave
   struct Stuck {
     int32_t segment = -1;
     double weight[4] = {0, 0, 0, 0};

@@ -54,7 +54,7 @@ void PenaltyPass::hold_stuck(size_t i, NodalArrays& nodes, double dt) {
     double m_master = 0;
     for (int a = 0; a < 4; ++a) m_master += stuck.weight[a] * nodes.mass[seg[a]];
     const double m_slave = nodes.mass[slave_.rows[i]];
-    stuck.k = pair_stiffness(i, uint32_t(stuck.segment), m_slave, m_master, dt);
+    stuck.k = pair_stiffness(i, uint32_t(stuck.segment), m_slave, m_master, dt, soft_ratio_);
     const double m = std::min(m_slave, m_master);
     if (m > 0) stuck.k = std::min(stuck.k, kStuckStiffnessCap * m / (dt * dt));
   }

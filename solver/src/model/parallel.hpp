@@ -9,4 +9,8 @@ namespace rigkit::solver {
 
 inline constexpr size_t kParallelNodes = 20000;
 
+// A contact's slave node costs far more than a node update (its candidate
+// segments' projections and its response), so its loop pays from fewer.
+inline constexpr size_t kParallelContactNodes = 2000;
+
 }  // namespace rigkit::solver

@@ -21,7 +21,7 @@ const char* kDeck =
     "1, 0.0, 0.0, 0.0\n"                           // 5
     "*ELEMENT_MASS\n"                              // 6
     "1, 1, 1.0\n"                                  // 7
-    "*CONTACT_AUTOMATIC_GENERAL\n"                 // 8
+    "*CONTACT_ERODING_SINGLE_SURFACE\n"            // 8
     "0, 0, 0, 0\n"                                 // 9
     "0.1\n"                                        // 10
     "0\n"                                          // 11
@@ -55,7 +55,7 @@ bool names(const std::vector<Diagnostic>& d, const std::string& keyword_part, ui
 TEST_CASE("unsupported keywords are all listed with file and line", "[run]") {
   const Deck deck = Deck::parse(kDeck);
   const auto list = unsupported_keywords(deck, {});
-  CHECK(names(list, "CONTACT_AUTOMATIC_GENERAL", 8));  // a contact type the solver does not have
+  CHECK(names(list, "CONTACT_ERODING_SINGLE_SURFACE", 8));  // a contact type the solver does not have
   CHECK(names(list, "LOAD_BODY_RX", 12));
   CHECK(names(list, "VAD 3", 15));  // the record's line, with the value that is refused
   CHECK(names(list, "SOMETHING_NOBODY_KNOWS", 16));
@@ -74,7 +74,7 @@ TEST_CASE("unsupported keywords are all listed with file and line", "[run]") {
   skip.skip_contact = true;
   const auto rest = unsupported_keywords(deck, skip);
   CHECK(rest.size() == 3);
-  CHECK_FALSE(names(rest, "CONTACT_AUTOMATIC_GENERAL", 8));
+  CHECK_FALSE(names(rest, "CONTACT_ERODING_SINGLE_SURFACE", 8));
 }
 
 TEST_CASE("a skipped contact is listed in skipped and approximations", "[run]") {

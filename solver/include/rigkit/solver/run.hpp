@@ -98,6 +98,8 @@ struct ContactSummary {
   int64_t stuck = 0;                 // _TIEBREAK: slave nodes stuck to their segments
   double seconds = 0;                // wall time spent in this interface (search, forces, constraints)
   double search_seconds = 0;         // of which in the broad phase (bucket sorts)
+  int64_t edges = 0, beams = 0;      // _GENERAL: capsules checked edge to edge (beams and free shell edges), of which beams
+  int64_t initial_edge_overlaps = 0; // _GENERAL: edge pairs overlapping at the start (tracked)
 };
 
 struct PartSummary {
