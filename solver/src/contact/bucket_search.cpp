@@ -4,6 +4,8 @@
 #include <cmath>
 #include <tsl/robin_map.h>
 
+#include "model/parallel.hpp"
+
 namespace rigkit::solver {
 
 namespace {
@@ -58,6 +60,7 @@ double grown_boxes(const double* x, const MasterSegments& m, const SlaveNodes& s
 void BucketSearch::sort(const double* x, const MasterSegments& m, const SlaveNodes& s, double margin, Candidates& out) {
   ++sorts_;
   margin_ = margin;
+  moved_ = 0;
   const size_t ns = m.size_count();
   // Grown boxes of the segments, and the cell size: the mean box extent.
   std::vector<double> lo, hi;
@@ -114,11 +117,16 @@ void BucketSearch::sort(const double* x, const MasterSegments& m, const SlaveNod
     for (int d = 0; d < 3; ++d) x_master_[3 * i + size_t(d)] = x[3 * size_t(master_rows_[i]) + size_t(d)];
 }
 
-bool BucketSearch::needs_sort(const double* x, const SlaveNodes& s) const {
+bool BucketSearch::needs_sort(const double* x, const SlaveNodes& s, double largest_step) {
   if (sorts_ == 0) return true;
+  moved_ += 2 * largest_step;
+  if (moved_ < margin_) return false;
   auto largest = [x](const std::vector<uint32_t>& rows, const std::vector<double>& then) {
     double worst = 0;
-    for (size_t i = 0; i < rows.size(); ++i) {
+    const long long n = (long long)rows.size();
+#pragma omp parallel for schedule(static) reduction(max : worst) if (rows.size() >= kParallelNodes)
+    for (long long q = 0; q < n; ++q) {
+      const size_t i = size_t(q);
       double d2 = 0;
       for (int d = 0; d < 3; ++d) {
         const double u = x[3 * size_t(rows[i]) + size_t(d)] - then[3 * i + size_t(d)];
@@ -128,7 +136,8 @@ bool BucketSearch::needs_sort(const double* x, const SlaveNodes& s) const {
     }
     return std::sqrt(worst);
   };
-  return largest(s.rows, x_slave_) + largest(master_rows_, x_master_) >= margin_;
+  moved_ = largest(s.rows, x_slave_) + largest(master_rows_, x_master_);
+  return moved_ >= margin_;
 }
 
 }  // namespace rigkit::solver

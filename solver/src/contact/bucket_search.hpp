@@ -62,8 +62,10 @@ class BucketSearch {
   // Sorts at coordinates x and fills the candidates of every slave node.
   void sort(const double* x, const MasterSegments& m, const SlaveNodes& s, double margin, Candidates& out);
   // True when the nodes moved far enough since the last sort that a pair
-  // now within reach may be missing.
-  bool needs_sort(const double* x, const SlaveNodes& s) const;
+  // now within reach may be missing. `largest_step`: no node moved more
+  // over the last step; while twice their sum since the sort (or since the
+  // last exact check) stays below the margin, the nodes are not looked at.
+  bool needs_sort(const double* x, const SlaveNodes& s, double largest_step);
   int64_t sorts() const { return sorts_; }
 
  private:
@@ -71,6 +73,7 @@ class BucketSearch {
   std::vector<double> x_slave_, x_master_;  // coordinates at the last sort
   std::vector<uint32_t> master_rows_;       // distinct master node rows
   int64_t sorts_ = 0;
+  double moved_ = 0;  // upper bound of the largest slave plus the largest master displacement since the sort
 };
 
 }  // namespace rigkit::solver

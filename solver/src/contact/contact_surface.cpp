@@ -327,6 +327,7 @@ struct Builder {
       return out;
     }
     tsl::robin_map<uint32_t, uint32_t> slot;
+    for (double size : segs.size) out.typical_size += size / double(segs.size_count());
     for (size_t k = 0; k < segs.size_count(); ++k) {
       const bool triangle = segs.nodes[4 * k + 3] == segs.nodes[4 * k + 2];
       for (int i = 0; i < 4; ++i) {

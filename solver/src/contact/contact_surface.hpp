@@ -51,6 +51,7 @@ struct SlaveNodes {
   // of a quad mesh 1, an edge node 1/2, a corner 1/4; 1 for node sets):
   // a tie's springs scale with it, so a uniform traction stretches them uniformly.
   std::vector<double> area_share;
+  double typical_size = 0;  // mean size of the side's segments (0: a node set): the search margin takes the finer side
   // _GENERAL: node pairs joined by a beam (a node's own beam is its neighbourhood, not something it hits).
   std::vector<uint32_t> links;
 };

@@ -130,11 +130,14 @@ void EdgePass::sort(const double* x) {
   for (size_t i = 0; i < rows_.size(); ++i)
     for (int d = 0; d < 3; ++d) x_sorted_[3 * i + size_t(d)] = x[3 * size_t(rows_[i]) + size_t(d)];
   ++sorts_;
+  moved_ = 0;
   search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool EdgePass::needs_sort(const double* x) const {
+bool EdgePass::needs_sort(const double* x, double largest_step) {
   if (x_sorted_.empty()) return true;
+  moved_ += 2 * largest_step;
+  if (moved_ < margin_) return false;
   double largest2 = 0;
   for (size_t i = 0; i < rows_.size(); ++i) {
     double d2 = 0;
@@ -144,7 +147,8 @@ bool EdgePass::needs_sort(const double* x) const {
     }
     largest2 = std::max(largest2, d2);
   }
-  return 2 * std::sqrt(largest2) >= margin_;
+  moved_ = 2 * std::sqrt(largest2);
+  return moved_ >= margin_;
 }
 
 EdgePass::Hit EdgePass::closest(const double* x, uint32_t a, uint32_t b) const {
@@ -192,7 +196,7 @@ void EdgePass::clear_forces() {
 
 void EdgePass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
   const double* x = nodes.x.data();
-  if (needs_sort(x)) sort(x);
+  if (needs_sort(x, stage.largest_step)) sort(x);
   hits_.resize(pairs_.size());
   const long long n = (long long)pairs_.size();
 #pragma omp parallel for schedule(static) if (pairs_.size() >= kParallelContactNodes)

@@ -58,7 +58,7 @@ class EdgePass {
   Hit closest(const double* x, uint32_t a, uint32_t b) const;
   bool neighbours(uint32_t a, uint32_t b) const;
   void sort(const double* x);
-  bool needs_sort(const double* x) const;
+  bool needs_sort(const double* x, double largest_step);
 
   const ContactDefinition& c_;
   ContactEdges edges_;
@@ -71,6 +71,7 @@ class EdgePass {
   tsl::robin_map<uint64_t, double> tracked_;  // pair (a << 32 | b) -> tracked initial overlap
   double margin_ = 0;
   int64_t sorts_ = 0;
+  double moved_ = 0;  // upper bound of twice the largest displacement since the sort
   double search_seconds_ = 0;
   struct Contribution {
     uint32_t row;

@@ -23,8 +23,11 @@ PenaltyPass::PenaltyPass(const ContactDefinition& c, MasterSegments master, Slav
   double thickest = 0;
   for (double h : master_.half_thickness) thickest = std::max(thickest, h);
   for (double h : slave_.half_thickness) thickest = std::max(thickest, h);
-  // The search margin: a quarter of the mean segment size (and at least the
-  // thickest contact half-thickness), so a sort lasts for many cycles.
+  // The search margin: a quarter of the mean segment size of the finer side
+  // (and at least the thickest contact half-thickness), so a sort lasts for
+  // many cycles; the coarse side's size would take in every tyre node within
+  // a quarter of a road segment of the road.
+  if (slave_.typical_size > 0) size = std::min(size, slave_.typical_size);
   margin_ = std::max(0.25 * size, thickest);
   if (single_) {
     // Nodes of the segments around each slave node: a segment that has one
@@ -80,8 +83,57 @@ void PenaltyPass::skip_same_rigid_body(const std::vector<int32_t>& body_of_node)
   }
 }
 
-void PenaltyPass::sort_if_needed(const double* x) {
-  if (search_.needs_sort(x, slave_)) search_.sort(x, master_, slave_, margin_, candidates_);
+void PenaltyPass::sort_if_needed(const double* x, double largest_step) {
+  if (!search_.needs_sort(x, slave_, largest_step)) return;
+  search_.sort(x, master_, slave_, margin_, candidates_);
+  drop_pairs_that_cannot_touch();
+  list_within_reach();
+}
+
+// A node's own segments, its single-surface neighbourhood and its rigid
+// body's segments are never checked: dropped from the candidates once a
+// sort, not looked at every cycle.
+void PenaltyPass::drop_pairs_that_cannot_touch() {
+  uint32_t kept = 0;
+  for (size_t i = 0; i < slave_.rows.size(); ++i) {
+    const uint32_t r = slave_.rows[i];
+    const uint32_t begin = candidates_.offset[i], end = candidates_.offset[i + 1];
+    candidates_.offset[i] = kept;
+    for (uint32_t q = begin; q < end; ++q) {
+      const uint32_t k = candidates_.segment[q];
+      const uint32_t* seg = &master_.nodes[4 * size_t(k)];
+      if (segment_has(seg, r)) continue;
+      if (!slave_body_.empty() && slave_body_[i] >= 0 && slave_body_[i] == segment_body_[k]) continue;
+      if (single_) {
+        const uint32_t* b = ring_.data() + ring_offset_[i];
+        const uint32_t* e = ring_.data() + ring_offset_[i + 1];
+        bool near = false;
+        for (int a = 0; a < 4 && !near; ++a) near = std::binary_search(b, e, seg[a]);
+        if (near) continue;
+      }
+      candidates_.segment[kept++] = k;
+    }
+  }
+  candidates_.offset[slave_.rows.size()] = kept;
+  candidates_.segment.resize(kept);
+}
+
+// The slaves with candidates: until the next sort the others touch nothing,
+// so the cycle visits only these (most of a large surface is far from the
+// other side; writing every slave's result each cycle was memory-bound and
+// did not speed up on a second thread). A tiebreak visits every slave.
+void PenaltyPass::list_within_reach() {
+  within_reach_.clear();
+  for (size_t i = 0; i < slave_.rows.size(); ++i) {
+    if (stuck_.empty() && candidates_.offset[i] == candidates_.offset[i + 1]) {
+      segment_[i] = -1;
+      side_[i] = 0;
+      initial_[i] = 0;
+      tangential_[3 * i] = tangential_[3 * i + 1] = tangential_[3 * i + 2] = 0;
+      continue;
+    }
+    within_reach_.push_back(uint32_t(i));
+  }
 }
 
 // Which segment a node touches: the one it touched last cycle while it is
@@ -97,16 +149,7 @@ PenaltyPass::Hit PenaltyPass::closest(const double* x, const double* dx_prev, si
   bool best_kept = false;
   for (uint32_t q = candidates_.offset[i]; q < candidates_.offset[i + 1]; ++q) {
     const uint32_t k = candidates_.segment[q];
-    const uint32_t* seg = &master_.nodes[4 * size_t(k)];
-    if (segment_has(seg, r)) continue;
-    if (!slave_body_.empty() && slave_body_[i] >= 0 && slave_body_[i] == segment_body_[k]) continue;
-    if (single_) {
-      const uint32_t* b = ring_.data() + ring_offset_[i];
-      const uint32_t* e = ring_.data() + ring_offset_[i + 1];
-      bool near = false;
-      for (int a = 0; a < 4 && !near; ++a) near = std::binary_search(b, e, seg[a]);
-      if (near) continue;
-    }
+    const uint32_t* seg = &master_.nodes[4 * size_t(k)];  // a pair that can touch (drop_pairs_that_cannot_touch)
     const Projection pr = project(x, seg, p);
     const double D = slave_.half_thickness[i] + master_.half_thickness[k];
     const bool two_sided = c_.automatic && !master_.solid[k];
@@ -172,6 +215,8 @@ InitialPenetrations PenaltyPass::initial_check(NodalArrays& nodes, const std::ve
                                                const std::vector<int64_t>& node_ids) {
   InitialPenetrations out;
   search_.sort(nodes.x.data(), master_, slave_, margin_, candidates_);
+  drop_pairs_that_cannot_touch();
+  list_within_reach();
   for (size_t i = 0; i < slave_.rows.size(); ++i) {
     if (c_.tiebreak && stick_at_start(nodes.x.data(), i)) continue;
     const Hit h = closest(nodes.x.data(), nullptr, i);
@@ -279,41 +324,42 @@ bool PenaltyPass::respond(size_t i, const Hit& h, const NodalArrays& nodes, doub
 void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
   const double* x = nodes.x.data();
   const auto start = std::chrono::steady_clock::now();
-  sort_if_needed(x);
+  sort_if_needed(x, stage.largest_step);
   search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const size_t ns = slave_.rows.size();
-  hits_.resize(ns);
-  forces_.resize(ns);
+  const size_t nr = within_reach_.size();
+  hits_.resize(nr);
+  forces_.resize(nr);
   const double dt = stage.dt_prev;
-  const long long n = (long long)ns;
+  const long long n = (long long)nr;
   // Each slave's search and response are its own; the scatter below runs in
   // slave order, so the sums are the same on any number of threads.
   const bool tiebreak = !stuck_.empty();
   double soft_ratio = soft_ratio_;
-#pragma omp parallel for schedule(dynamic, 64) reduction(max : soft_ratio) if (ns >= kParallelContactNodes)
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : soft_ratio) if (nr >= kParallelContactNodes)
   for (long long q = 0; q < n; ++q) {
-    const size_t i = size_t(q);
+    const size_t i = within_reach_[size_t(q)];
     if (tiebreak && stuck_[i].segment >= 0) continue;
-    hits_[i] = closest(x, stage.dx_prev, i);
-    forces_[i].active = !tiebreak && respond(i, hits_[i], nodes, dt, forces_[i].f, soft_ratio);
+    hits_[size_t(q)] = closest(x, stage.dx_prev, i);
+    forces_[size_t(q)].active = !tiebreak && respond(i, hits_[size_t(q)], nodes, dt, forces_[size_t(q)].f, soft_ratio);
   }
   soft_ratio_ = soft_ratio;
 
   current_.clear();
   touches_.clear();
   resultant_[0] = resultant_[1] = resultant_[2] = 0;
-  for (size_t i = 0; i < ns; ++i) {
+  for (size_t q = 0; q < nr; ++q) {
+    const size_t i = within_reach_[q];
     if (tiebreak) {
       // Tiebreak: a stuck node is held; one that touches may stick (serial: it counts what sticks).
       if (stuck_[i].segment >= 0) {
         hold_stuck(i, nodes, dt);
         continue;
       }
-      forces_[i].active = respond(i, hits_[i], nodes, dt, forces_[i].f, soft_ratio_);
+      forces_[q].active = respond(i, hits_[q], nodes, dt, forces_[q].f, soft_ratio_);
     }
-    if (!forces_[i].active) continue;
-    const Hit& h = hits_[i];
-    const double* F = forces_[i].f;
+    if (!forces_[q].active) continue;
+    const Hit& h = hits_[q];
+    const double* F = forces_[q].f;
     const uint32_t r = slave_.rows[i];
     const uint32_t* seg = &master_.nodes[4 * size_t(h.segment)];
     current_.push_back({r, {F[0], F[1], F[2]}});

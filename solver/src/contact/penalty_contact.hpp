@@ -102,7 +102,9 @@ class PenaltyPass {
   void hold_stuck(size_t i, NodalArrays& nodes, double dt);
   double pair_stiffness(size_t i, uint32_t k, double m_slave, double m_master, double dt, double& soft_ratio) const;
   bool respond(size_t i, const Hit& hit, const NodalArrays& nodes, double dt, double F[3], double& soft_ratio);
-  void sort_if_needed(const double* x);
+  void sort_if_needed(const double* x, double largest_step);
+  void list_within_reach();
+  void drop_pairs_that_cannot_touch();
   double master_area(size_t k, const double* x) const;
 
   const ContactDefinition& c_;
@@ -130,7 +132,8 @@ class PenaltyPass {
     bool active = false;
     double f[3] = {0, 0, 0};
   };
-  std::vector<SlaveForce> forces_;  // this cycle's force on each slave
+  std::vector<uint32_t> within_reach_;  // slaves with candidates since the last sort (every slave for a tiebreak)
+  std::vector<SlaveForce> forces_;      // this cycle's force on each of them (hits_ likewise)
   struct Stuck {
     int32_t segment = -1;
     double weight[4] = {0, 0, 0, 0};

@@ -16,6 +16,7 @@
 //   constrain_velocities  after the velocity update and the rigid bodies:
 //                      velocities of the nodes the participant drives
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "model/loads.hpp"
@@ -33,6 +34,10 @@ struct ForceStage {
   double t = 0;
   double dt_prev = 0;              // 0 before the first cycle of a phase
   const double* dx_prev = nullptr; // 3 per node
+  // The largest nodal displacement over the last step (an upper bound: the
+  // contact searches skip their exact motion check while the sum of these
+  // since their last sort cannot have used up the margin).
+  double largest_step = std::numeric_limits<double>::infinity();
 };
 
 class Participant {

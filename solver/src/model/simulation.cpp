@@ -55,6 +55,7 @@ void Simulation::restart_clock() {
   dt_prev_ = 0;
   std::fill(dx_prev_.begin(), dx_prev_.end(), 0.0);
   std::fill(fext_prev_.begin(), fext_prev_.end(), 0.0);
+  largest_step_ = std::numeric_limits<double>::infinity();  // the searches check exactly once
   u_ref_.clear();
 }
 
@@ -123,7 +124,7 @@ bool Simulation::cycle(const CycleOptions& o) {
   }
   e_.external_work += work;
   // Forces between parts of the model at t_n (contact).
-  const ForceStage stage{o.phase, t_, dt_prev_, dx_prev_.data()};
+  const ForceStage stage{o.phase, t_, dt_prev_, dx_prev_.data(), largest_step_};
   try {
     for (Participant* p : couplings_.participants) p->add_internal(stage, na);
   } catch (const std::exception& e) {
@@ -306,20 +307,24 @@ bool Simulation::cycle(const CycleOptions& o) {
     in_state_ = false;
   }
 
-  // Positions, and what moved (for the external work of the next cycle).
-#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+  // Positions, and what moved (for the external work of the next cycle,
+  // and the largest step for the contact searches).
+  double largest_step2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : largest_step2) if (n >= kParallelNodes)
   for (long long i = 0; i < nn; ++i) {
     const size_t r = size_t(i);
+    double step2 = 0;
     for (int d = 0; d < 3; ++d) {
       const size_t k = 3 * r + size_t(d);
-      if (slave_[r]) {
-        dx_prev_[k] = na.v[k] * dt_next_;  // the rigid bodies placed it already
-      } else {
-        dx_prev_[k] = na.v[k] * dt_next_;
-        na.x[k] += dx_prev_[k];
-      }
+      dx_prev_[k] = na.v[k] * dt_next_;
+      if (!slave_[r]) na.x[k] += dx_prev_[k];  // a rigid body's nodes it placed already
+      step2 += dx_prev_[k] * dx_prev_[k];
     }
+    largest_step2 = std::max(largest_step2, step2);
   }
+  // A rigid body's node moved along an arc, not by v dt: 1 % covers the
+  // difference (second order in the step's rotation) many times over.
+  largest_step_ = 1.01 * std::sqrt(largest_step2);
   fext_prev_.swap(fext_);
   t_ += dt_next_;
   dt_prev_ = dt_next_;

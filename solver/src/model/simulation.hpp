@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <limits>
 #include <vector>
 
 #include "model/constraints.hpp"
@@ -101,6 +102,7 @@ class Simulation {
   std::vector<uint8_t> slave_, driven_, active_block_;  // rigid-body slaves; nodes a participant drives
   std::vector<int> node_part_;  // first part of each node, -1 none
   std::vector<double> fext_, fext_prev_, dx_prev_, fint_, v_old_, omega_old_, v_mean_, u_ref_;
+  double largest_step_ = std::numeric_limits<double>::infinity();  // the largest nodal step of the last cycle (1 % over)
   struct Chunk {
     uint32_t block;
     size_t begin, end;
