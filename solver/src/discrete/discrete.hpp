@@ -30,10 +30,17 @@ class DiscreteBlock : public ElementBlock {
   // Translational masses (1 per node) and rotary inertias (1 per node, may
   // be null for translational springs); read at every stable_time_steps().
   virtual void use_nodal_masses(const double* mass, const double* rotary_inertia) = 0;
-  // A rigid body's slave node moves with the body: its mass (and, for
-  // rotational springs, the body's smallest principal inertia) replaces the
-  // node's own, which is often zero (CNRB nodes).
-  virtual void use_rigid_body_masses(const RigidBodies& bodies) = 0;
+  // A rigid body's slave node moves with the body: the body's mass as the
+  // spring sees it at that node (1 / m = 1 / M + w . J^-1 w, w = r x n, the
+  // lever of the spring's axis n about the CG; for rotational springs the
+  // smallest principal inertia) replaces the node's own, which is often zero
+  // (CNRB nodes). The body is shared by the `ends_on_body[b]` discrete element
+  // ends on it (springs in parallel on one mass), so each end gets that
+  // share: the element-by-element step then stays stable for the body.
+  virtual void use_rigid_body_masses(const RigidBodies& bodies, const double* x, const std::vector<int32_t>& ends_on_body) = 0;
+  // A node whose translations (rotations, for DRO = 1) are all fixed needs
+  // no mass: it does not move, and the element's step is set by its other end.
+  virtual void use_fixed_nodes(const std::vector<uint8_t>& fixed_dofs) = 0;
 
   // An element end with nothing to move it: no mass (or, DRO = 1, no rotary
   // inertia), so the element's stable step is 0 and the node cannot be integrated.

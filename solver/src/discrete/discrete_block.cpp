@@ -145,28 +145,50 @@ class SpringDamperBlock final : public DiscreteBlock {
     mass_ = mass;
     rotary_ = rotary_inertia;
   }
-  void use_rigid_body_masses(const RigidBodies& bodies) override {
-    body_mass_.clear();
-    body_rotary_.clear();
-    for (size_t b = 0; b < bodies.size(); ++b) {
-      const RigidBodyState& s = bodies.body(b);
-      Eigen::Matrix3d j;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) j(r, c) = s.inertia[3 * r + c];
-      // The smallest principal inertia: the body turns most easily about that axis.
-      const double rotary = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(j, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
-      for (uint32_t row : s.nodes) {
-        body_mass_[row] = s.mass;
-        body_rotary_[row] = rotary;
+  void use_rigid_body_masses(const RigidBodies& bodies, const double* x, const std::vector<int32_t>& ends_on_body) override {
+    end_mass_.assign(2 * elements_.size(), -1.0);
+    end_rotary_.assign(2 * elements_.size(), -1.0);
+    tsl::robin_map<uint32_t, uint32_t> body_of;
+    for (size_t b = 0; b < bodies.size(); ++b)
+      for (uint32_t row : bodies.body(b).nodes) body_of[row] = uint32_t(b);
+    for (size_t i = 0; i < elements_.size(); ++i)
+      for (int k = 0; k < 2; ++k) {
+        const uint32_t row = conn_[2 * i + size_t(k)], other = conn_[2 * i + size_t(1 - k)];
+        auto it = body_of.find(row);
+        if (it == body_of.end()) continue;
+        const RigidBodyState& s = bodies.body(it->second);
+        Eigen::Matrix3d j;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) j(r, c) = s.inertia[3 * r + c];
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(j);
+        const Eigen::Vector3d lambda = principal.eigenvalues();
+        const double tiny = 1e-12 * std::max(lambda.maxCoeff(), 0.0);
+        double smallest = std::numeric_limits<double>::infinity();  // smallest principal inertia that is not zero
+        for (int a = 0; a < 3; ++a)
+          if (lambda(a) > tiny) smallest = std::min(smallest, lambda(a));
+        const Eigen::Vector3d r(x[3 * size_t(row)] - s.cg[0], x[3 * size_t(row) + 1] - s.cg[1], x[3 * size_t(row) + 2] - s.cg[2]);
+        Eigen::Vector3d n(x[3 * size_t(other)] - x[3 * size_t(row)], x[3 * size_t(other) + 1] - x[3 * size_t(row) + 1],
+                          x[3 * size_t(other) + 2] - x[3 * size_t(row) + 2]);
+        double mobility = 1 / s.mass;
+        if (n.norm() > kCoincident * std::max(1.0, r.norm())) {
+          const Eigen::Vector3d w = principal.eigenvectors().transpose() * r.cross(n.normalized());
+          for (int a = 0; a < 3; ++a)
+            if (lambda(a) > tiny) mobility += w(a) * w(a) / lambda(a);
+        } else if (std::isfinite(smallest)) {
+          mobility += r.squaredNorm() / smallest;  // no axis: the direction the body gives most easily
+        }
+        const double share = double(std::max<int32_t>(1, ends_on_body[it->second]));
+        end_mass_[2 * i + size_t(k)] = 1 / mobility / share;
+        end_rotary_[2 * i + size_t(k)] = std::isfinite(smallest) ? smallest / share : 0.0;
       }
-    }
   }
+  void use_fixed_nodes(const std::vector<uint8_t>& fixed_dofs) override { fixed_ = fixed_dofs; }
   std::vector<MasslessEnd> massless_ends() const override {
     std::vector<MasslessEnd> out;
     for (size_t i = 0; i < elements_.size(); ++i)
       for (int k = 0; k < 2; ++k) {
         const uint32_t row = conn_[2 * i + size_t(k)];
-        if (!(moving_mass(row) > 0)) out.push_back({ids_[i], row, section_.rotational});
+        if (!(moving_mass(i, k) > 0)) out.push_back({ids_[i], row, section_.rotational});
       }
     return out;
   }
@@ -180,9 +202,10 @@ class SpringDamperBlock final : public DiscreteBlock {
     for (size_t i = 0; i < elements_.size(); ++i) {
       dt[i] = std::numeric_limits<double>::infinity();
       if (!m || eroded_[i]) continue;
-      const double m1 = moving_mass(conn_[2 * i]), m2 = moving_mass(conn_[2 * i + 1]);
+      const double m1 = moving_mass(i, 0), m2 = moving_mass(i, 1);
       if (!(m1 + m2 > 0)) continue;
-      const double m_eff = m1 * m2 / (m1 + m2);
+      if (std::isinf(m1) && std::isinf(m2)) continue;  // both ends held: nothing moves
+      const double m_eff = std::isinf(m1) ? m2 : std::isinf(m2) ? m1 : m1 * m2 / (m1 + m2);
       const double s = std::abs(elements_[i].scale);
       if (k * s > 0) dt[i] = std::min(dt[i], 2 * std::sqrt(m_eff / (k * s)));
       if (c * s > 0) dt[i] = std::min(dt[i], 2 * m_eff / (c * s));
@@ -256,16 +279,21 @@ class SpringDamperBlock final : public DiscreteBlock {
     e.started = true;
   }
 
-  // The mass (rotary inertia for DRO = 1) that moves node `row`: its body's
-  // for a rigid-body slave, else its own.
-  double moving_mass(uint32_t row) const {
-    const auto& body = section_.rotational ? body_rotary_ : body_mass_;
-    if (auto it = body.find(row); it != body.end()) return it->second;
+  // The mass (rotary inertia for DRO = 1) that moves end k of element i:
+  // its body's share for a rigid-body slave, else the node's own; infinite
+  // for a node held in every DOF the element loads.
+  double moving_mass(size_t i, int k) const {
+    const uint32_t row = conn_[2 * i + size_t(k)];
+    const uint8_t held = section_.rotational ? 0x38 : 0x07;
+    if (row < fixed_.size() && (fixed_[row] & held) == held) return std::numeric_limits<double>::infinity();
+    const auto& body = section_.rotational ? end_rotary_ : end_mass_;
+    if (!body.empty() && body[2 * i + size_t(k)] >= 0) return body[2 * i + size_t(k)];
     const double* m = section_.rotational ? rotary_ : mass_;
     return m ? m[row] : 0.0;
   }
 
   int64_t part_;
+  std::vector<uint8_t> fixed_;  // per node: its fixed DOFs (bits 0-2 translations, 3-5 rotations)
   std::vector<int64_t> ids_;
   std::vector<uint32_t> conn_;
   Section section_;
@@ -274,7 +302,7 @@ class SpringDamperBlock final : public DiscreteBlock {
   std::vector<uint8_t> eroded_;
   mutable const double* mass_ = nullptr;
   mutable const double* rotary_ = nullptr;
-  tsl::robin_map<uint32_t, double> body_mass_, body_rotary_;  // rigid-body slave rows
+  std::vector<double> end_mass_, end_rotary_;  // per element end on a rigid body: its share of the body (-1: not on one)
 };
 
 }  // namespace

@@ -112,6 +112,8 @@ Constraints Constraints::build(const Deck& deck, const Model& model, const SetIn
       c.spc_.push_back({row, mask});
     }
   }
+  c.fixed_.assign(model.nodes.size(), 0);
+  for (const Spc& spc : c.spc_) c.fixed_[spc.node] |= spc.mask;
   for (const Record& r : records_with_base(deck, "BOUNDARY_PRESCRIBED_MOTION")) {
     Motion m{};
     m.dir = int(std::abs(r.integer("dof", 0))) - 1;

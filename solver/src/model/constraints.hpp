@@ -35,6 +35,9 @@ class Constraints {
   // Fixed DOFs again (after the rigid wall changed velocities).
   void apply_spc(NodalArrays& nodes) const;
   bool empty() const { return spc_.empty() && motion_.empty(); }
+  // Each node's fixed DOFs (*BOUNDARY_SPC, node codes): bits 0-2
+  // translations, 3-5 rotations. A DOF fixed this way needs no mass.
+  const std::vector<uint8_t>& fixed_dofs() const { return fixed_; }
   // Nodes with prescribed motion (the rigid wall leaves them alone).
   const std::vector<uint8_t>& prescribed_nodes() const { return prescribed_; }
   // Some DOF 9-11 turn (VAD 2) has a BIRTH time (read as said above).
@@ -61,6 +64,7 @@ class Constraints {
   bool delayed_turns_ = false;
   void apply_turn(const Motion& m, double t, double dt_avg, double dt_next, NodalArrays& nodes, double& work) const;
   std::vector<Spc> spc_;
+  std::vector<uint8_t> fixed_;
   std::vector<Motion> motion_;
   struct RigidMotion {
     Motion motion;      // node unused

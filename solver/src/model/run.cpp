@@ -90,12 +90,24 @@ std::vector<uint32_t> history_rows(const Deck& deck, const Model& model, const S
 
 // Springs and dampers are massless: each end needs mass from something else
 // (an element, *ELEMENT_MASS, a rigid body), or its stable step is 0.
-void check_spring_masses(Model& model, const RigidBodies* rigid) {
+void check_spring_masses(Model& model, const RigidBodies* rigid, const Constraints& constraints) {
   std::vector<Diagnostic> problems;
+  // How many discrete element ends each rigid body carries (they share its mass).
+  std::vector<int32_t> ends_on_body(rigid ? rigid->size() : 0, 0);
+  if (rigid) {
+    std::vector<int32_t> body_of(model.nodes.size(), -1);
+    for (size_t b = 0; b < rigid->size(); ++b)
+      for (uint32_t r : rigid->body(b).nodes) body_of[r] = int32_t(b);
+    for (auto& b : model.blocks)
+      if (dynamic_cast<DiscreteBlock*>(b.get()))
+        for (size_t q = 0; q < b->size() * size_t(b->nodes_per_element()); ++q)
+          if (const uint32_t r = b->connectivity()[q]; r < body_of.size() && body_of[r] >= 0) ++ends_on_body[size_t(body_of[r])];
+  }
   for (auto& b : model.blocks) {
     auto* d = dynamic_cast<DiscreteBlock*>(b.get());
     if (!d) continue;
-    if (rigid) d->use_rigid_body_masses(*rigid);
+    if (rigid) d->use_rigid_body_masses(*rigid, model.nodes.x.data(), ends_on_body);
+    d->use_fixed_nodes(constraints.fixed_dofs());
     for (const DiscreteBlock::MasslessEnd& e : d->massless_ends()) {
       const ResolvedPart* part = model.resolved.part(d->part_id());
       problems.push_back(error_at(
@@ -180,7 +192,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     rigid.load_bodies(std::move(loaded));
   }
   if (constraints.has_rigid_motion()) constraints.bind_rigid_bodies(rigid, model);
-  check_spring_masses(model, couplings.rigid);
+  check_spring_masses(model, couplings.rigid, constraints);
   // Contacts and ties (ties move their slaves' masses to the master nodes).
   std::vector<int32_t> rigid_body(model.nodes.size(), -1);
   if (couplings.rigid)
@@ -247,7 +259,9 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
         "mass scaling: an element's mass is estimated from its block's nodal masses shared by element count at each node");
   }
   result.approximations.push_back(
-      "dynamic relaxation convergence uses the kinetic energy of the deformable nodes as the distortional kinetic energy (a model moving as a whole does not converge)");
+      "dynamic relaxation convergence uses the kinetic energy of the deformable nodes and the rigid bodies, the largest "
+      "since the last check, as the distortional kinetic energy (a model moving as a whole does not converge); the "
+      "relaxation factor and the damped settle act on the rigid bodies too");
   Simulation sim(model, loads, constraints, walls, time_step, couplings, shooting_speed);
 
   double base_total = 0;  // total energy at the start of the transient
@@ -300,7 +314,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
           "damped settle: mass-proportional damping at {} of critical for the lowest frequency, estimated each cycle by a "
           "Rayleigh quotient of the displacement",
           opt.damped_settle_fraction));
-    double peak = 0;
+    double peak = 0, window = 0;
     const int64_t limit = 2'000'000;  // cycles: a relaxation that has not converged by then will not
     while (ok) {
       co.damping = damped ? 2 * opt.damped_settle_fraction * sim.frequency_estimate() : 0;
@@ -310,12 +324,18 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
         break;
       }
       peak = std::max(peak, sim.distortional_kinetic());
-      const double ratio = peak > 0 ? sim.distortional_kinetic() / peak : 0;
+      // The measure is the largest kinetic energy since the last check, not
+      // the one at the check: a body swinging on its springs passes through
+      // zero kinetic energy twice a period, and a check that fell there
+      // stopped the block of the settle test 0.5 % off its sag.
+      window = std::max(window, sim.distortional_kinetic());
+      const double ratio = peak > 0 ? window / peak : 0;
       if (sim.cycles() % controls.nrcyck == 0) {
         if (peak > 0 && ratio < controls.drtol) {
           result.relaxation_converged = true;
           break;
         }
+        window = 0;
       }
       if (sim.time() >= controls.drterm || sim.cycles() >= limit) break;
       if (sim.cycles() % 200 == 0 && !progress(true, ratio, controls.drterm)) {

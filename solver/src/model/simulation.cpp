@@ -160,6 +160,7 @@ bool Simulation::cycle(const CycleOptions& o) {
   double damping_work = 0;
   v_old_ = na.v;
   omega_old_ = na.omega;
+  const std::vector<uint8_t>& fixed = constraints_.fixed_dofs();
 #pragma omp parallel for reduction(max : bad) schedule(static) if (n >= kParallelNodes)
   for (long long i = 0; i < nn; ++i) {
     const size_t r = size_t(i);
@@ -170,7 +171,9 @@ bool Simulation::cycle(const CycleOptions& o) {
     for (int d = 0; d < 3 && !driven_[r]; ++d) {
       const size_t k = 3 * r + size_t(d);
       const double a = m > 0 ? na.f[k] / m : 0.0;
-      if (!std::isfinite(a) || (m <= 0 && na.f[k] != 0)) bad = std::max(bad, i);
+      // A force on a massless node is an error unless the DOF is fixed (it does not move).
+      const bool held = (fixed[r] >> d) & 1u;
+      if (!std::isfinite(a) || (m <= 0 && na.f[k] != 0 && !held)) bad = std::max(bad, i);
       na.a[k] = a;
       const double v0 = na.v[k];
       // Mass-proportional damping, central in time: (v1 - v0)/dt = a - c (v0 + v1)/2.
@@ -195,7 +198,9 @@ bool Simulation::cycle(const CycleOptions& o) {
   if (couplings_.rigid) {
     double acc[3];
     loads_.body_acceleration(o.phase, t_, acc);
-    e_.external_work += couplings_.rigid->update(na, dt_next_, acc);
+    RigidStepDamping damping{c, o.velocity_factor, 0};
+    e_.external_work += couplings_.rigid->update(na, dt_next_, acc, &damping);
+    e_.damping += damping.work;
   }
   for (Participant* p : couplings_.participants) p->constrain_velocities(na, dt_next_);
   e_.external_work += constraints_.apply(o.phase, t_, dt_avg, dt_next_, na);
@@ -284,9 +289,11 @@ bool Simulation::cycle(const CycleOptions& o) {
   e_.kinetic = ke;
   for (int d = 0; d < 3; ++d) e_.momentum[d] = momentum[d];
   // Relaxation's "distortional" kinetic energy: the deformable nodes' kinetic
-  // energy (from the mean velocity), without the rigid bodies'. Subtracting
-  // the mean translation instead would hide a block bouncing on its springs.
-  distortional_ = ke_positive;
+  // energy (from the mean velocity) and the rigid bodies'. Subtracting the
+  // mean translation instead would hide a block bouncing on its springs;
+  // leaving the bodies out let a rigid block on springs relax for ever
+  // (its nodes carry no kinetic energy of their own).
+  distortional_ = ke_positive + (couplings_.rigid ? couplings_.rigid->kinetic_energy() : 0.0);
 
   if (o.estimate_frequency) {
     // Rayleigh quotient of the displacement since the phase began:

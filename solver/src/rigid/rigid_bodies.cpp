@@ -235,13 +235,14 @@ void RigidBodies::initialise(NodalArrays& nodes) {
 
 void RigidBodies::load_bodies(std::vector<uint8_t> loaded) { impl_->loaded = std::move(loaded); }
 
-double RigidBodies::update(NodalArrays& nodes, double dt, const double* base_acceleration) {
+double RigidBodies::update(NodalArrays& nodes, double dt, const double* base_acceleration, RigidStepDamping* damping) {
   const bool has_moments = nodes.moment.size() >= nodes.x.size();
   const bool has_omega = nodes.omega.size() >= nodes.x.size();
   const bool has_acceleration = nodes.a.size() >= nodes.x.size();
   auto& bodies = impl_->bodies;
   if (dt <= 0) return 0;
-  double load_work = 0;
+  double load_work = 0, damping_work = 0;
+  const double c = damping ? damping->c : 0.0, factor = damping ? damping->velocity_factor : 1.0;
   const double dt_kick = 0.5 * (impl_->dt_prev + dt);
   impl_->dt_prev = dt;
   impl_->dt_kick = dt_kick;
@@ -249,7 +250,7 @@ double RigidBodies::update(NodalArrays& nodes, double dt, const double* base_acc
   // cheaper on one thread than a parallel region's fork and join.
   size_t body_nodes = 0;
   for (const Body& b : bodies) body_nodes += b.state.nodes.size();
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : load_work) if (body_nodes >= kParallelNodes)
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : load_work, damping_work) if (body_nodes >= kParallelNodes)
   for (size_t i = 0; i < bodies.size(); ++i) {
     Body& b = bodies[i];
     if (b.fixed()) continue;
@@ -266,10 +267,28 @@ double RigidBodies::update(NodalArrays& nodes, double dt, const double* base_acc
       if (has_moments) moment += node_vector(nodes.moment, row);
     }
     Vector3d v(b.state.v[0], b.state.v[1], b.state.v[2]);
-    v += (dt_kick / b.state.mass) * force;
+    const Vector3d v0 = v, momentum0 = b.rotation.momentum;
+    if (c > 0) {
+      // (v1 - v0) / dt = F / m - c (v0 + v1) / 2, as the nodes are damped.
+      const double keep = (1 - 0.5 * c * dt_kick) / (1 + 0.5 * c * dt_kick), push = dt_kick / (1 + 0.5 * c * dt_kick);
+      v = keep * v + (push / b.state.mass) * force;
+      b.rotation.momentum = keep * b.rotation.momentum + push * moment;
+    } else {
+      v += (dt_kick / b.state.mass) * force;
+      b.rotation.momentum += dt_kick * moment;
+    }
+    v *= factor;
+    b.rotation.momentum *= factor;
     zero_locked(v, b.locked.translation);
-    b.rotation.momentum += dt_kick * moment;
     rigid::rotate(b.rotation, b.locked.rotation, dt);
+    if (c > 0) {
+      // Work of the damping on the mean velocity; for the rotation on the
+      // mean momentum with the step's end angular velocity (an approximation
+      // second order in the step's change of inertia).
+      const Vector3d vm = 0.5 * (v0 + v);
+      damping_work += c * b.state.mass * vm.squaredNorm() * dt_kick;
+      damping_work += c * (0.5 * (momentum0 + b.rotation.momentum)).dot(b.rotation.omega()) * dt_kick;
+    }
     cg += dt * v;
     load_work += body_load.dot(dt * v);
     for (int k = 0; k < 3; ++k) {
@@ -290,6 +309,7 @@ double RigidBodies::update(NodalArrays& nodes, double dt, const double* base_acc
       if (has_omega) set_node_vector(nodes.omega, row, omega);
     }
   }
+  if (damping) damping->work = damping_work;
   return load_work;
 }
 

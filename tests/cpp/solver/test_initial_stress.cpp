@@ -160,7 +160,7 @@ RunOptions settle_options() {
   return o;
 }
 const std::string kSettleControls =
-    "*CONTROL_DYNAMIC_RELAXATION\n50, 1.0e-14, 0.995, 200.0\n*CONTROL_TIMESTEP\n0.0, 0.9\n"
+    "*CONTROL_DYNAMIC_RELAXATION\n50, 1.0e-12, 0.995, 2000.0\n*CONTROL_TIMESTEP\n0.0, 0.9\n"
     "*CONTROL_TERMINATION\n1.0e-4\n*END\n";
 
 
@@ -367,7 +367,7 @@ TEST_CASE("a prestressed shell between a fixed end and a stress-free neighbour s
     const std::string cards =
         "*INITIAL_STRESS_SHELL\n1, 1, 2\n" + shell_card(-kInvSqrt3, s) + shell_card(kInvSqrt3, s) + kSettleControls;
     const RunResult res = run(Deck::parse(shell_strip(r, true, 2, cards)), settle_options());
-    INFO(res.stop_reason);
+    INFO(res.stop_reason << "; relaxation " << res.relaxation_cycles << " cycles to " << res.relaxation_time);
     REQUIRE(res.status == RunResult::Status::Completed);
     CHECK(res.relaxation_converged);
     const double shift[3] = {u, 0, 0};

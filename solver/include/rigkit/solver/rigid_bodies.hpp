@@ -25,6 +25,15 @@ struct RigidBodyState {
   std::vector<uint32_t> nodes;  // slave node rows
 };
 
+// Dynamic relaxation and the damped settle act on the bodies as on the
+// nodes: mass-proportional damping c, central in time, and the relaxation's
+// velocity factor, on the CG velocity and the angular momentum.
+struct RigidStepDamping {
+  double c = 0;
+  double velocity_factor = 1;
+  double work = 0;  // out: what the damping took over the step
+};
+
 class RigidBodies {
  public:
   // Every rigid body of the deck. `part_of_element_nodes` tells which parts
@@ -43,7 +52,8 @@ class RigidBodies {
   // nodes' x, v (and omega) consistently. `base_acceleration` (3 values, or
   // null) loads each body marked by load_bodies() with -M a at its CG; the
   // work that load does over the step is returned.
-  double update(NodalArrays& nodes, double dt, const double* base_acceleration = nullptr);
+  double update(NodalArrays& nodes, double dt, const double* base_acceleration = nullptr,
+                RigidStepDamping* damping = nullptr);
   // The bodies the body loads act on (1 per body).
   void load_bodies(std::vector<uint8_t> loaded);
   // Prescribed motion of body i (*BOUNDARY_PRESCRIBED_MOTION_RIGID): after
