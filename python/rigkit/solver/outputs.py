@@ -111,6 +111,9 @@ def energy_meta(result: RunResult) -> dict:
     shooting = shooting_nodes(result)
     if shooting is not None:
         meta["shooting_nodes"] = shooting
+    if result.relaxation_cycles:
+        meta["settle"] = {"converged": bool(result.relaxation_converged), "cycles": int(result.relaxation_cycles),
+                          "pseudo_time": float(result.relaxation_time)}
     return meta
 
 

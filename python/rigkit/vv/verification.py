@@ -174,6 +174,15 @@ def verify_solution(history: str | Path | CurveSet, *, criteria_file=None) -> Ve
         flag = meta.get(key)
         rows.append(VerificationRow(text, None, None if flag is None else not bool(flag),
                                     "" if flag is not None else f"'{key}' not in the history's meta"))
+    # A settle (dynamic relaxation or the damped settle) that did not converge
+    # leaves the transient starting from a state that is not at rest.
+    settle = meta.get("settle")
+    label = "The settling phase (dynamic relaxation or damped settle) converged"
+    if settle is None:
+        rows.append(VerificationRow(label, None, None, "no settling phase run"))
+    else:
+        rows.append(VerificationRow(label, None, bool(settle.get("converged")),
+                                    f"{settle.get('cycles', 0)} cycles, pseudo-time {settle.get('pseudo_time', 0.0):.6g}"))
     # round-off: a billionth of the largest total energy of the run
     floor = 1e-9 * float(max(abs(total.max()), abs(total.min()))) if len(total) else 0.0
     rows.append(_negative_sliding_row(_series(curves, "sliding_interface_energy"), meta.get("contacts") or {},

@@ -256,16 +256,11 @@ void EdgePass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
     }
     for (int d = 0; d < 3; ++d) resultant_[d] += F[d];
   }
-  for (const Contribution& c : current_)
-    for (int d = 0; d < 3; ++d) nodes.f[3 * size_t(c.row) + size_t(d)] += c.f[d];
+  scatter(current_, nodes.f.data());
 }
 
 double EdgePass::work(const double* dx) const {
-  double w = 0;
-  for (const auto* list : {&previous_, &current_})
-    for (const Contribution& c : *list)
-      for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
-  return w;
+  return trapezoid_work(previous_, current_, dx);
 }
 
 }  // namespace rigkit::solver

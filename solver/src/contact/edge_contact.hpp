@@ -28,6 +28,7 @@
 
 #include "contact/contact_definition.hpp"
 #include "contact/contact_surface.hpp"
+#include "contact/nodal_forces.hpp"
 #include "model/participant.hpp"
 
 namespace rigkit::solver {
@@ -73,11 +74,7 @@ class EdgePass {
   int64_t sorts_ = 0;
   double moved_ = 0;  // upper bound of twice the largest displacement since the sort
   double search_seconds_ = 0;
-  struct Contribution {
-    uint32_t row;
-    double f[3];
-  };
-  std::vector<Contribution> current_, previous_;
+  std::vector<NodalForce> current_, previous_;
   double resultant_[3] = {0, 0, 0};
 };
 

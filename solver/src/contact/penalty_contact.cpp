@@ -371,8 +371,7 @@ void PenaltyPass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
     for (int d = 0; d < 3; ++d) resultant_[d] += F[d];
     if (tiebreak) stick_on_contact(i, h, x);
   }
-  for (const Contribution& c : current_)
-    for (int d = 0; d < 3; ++d) nodes.f[3 * size_t(c.row) + size_t(d)] += c.f[d];
+  scatter(current_, nodes.f.data());
 }
 
 double PenaltyPass::master_area(size_t k, const double* x) const {
@@ -383,12 +382,7 @@ double PenaltyPass::master_area(size_t k, const double* x) const {
 }
 
 double PenaltyPass::work(const double* dx) const {
-  double w = 0;
-  for (const Contribution& c : previous_)
-    for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
-  for (const Contribution& c : current_)
-    for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
-  return w;
+  return trapezoid_work(previous_, current_, dx);
 }
 
 }  // namespace rigkit::solver

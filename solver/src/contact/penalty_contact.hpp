@@ -30,6 +30,7 @@
 #include "contact/bucket_search.hpp"
 #include "contact/contact_definition.hpp"
 #include "contact/contact_surface.hpp"
+#include "contact/nodal_forces.hpp"
 #include "model/participant.hpp"
 
 namespace rigkit::solver {
@@ -121,11 +122,7 @@ class PenaltyPass {
   std::vector<int8_t> side_;
   std::vector<int32_t> segment_;  // the segment it touched last cycle, -1 none
   std::vector<double> tangential_, initial_;
-  struct Contribution {
-    uint32_t row;
-    double f[3];
-  };
-  std::vector<Contribution> current_, previous_;
+  std::vector<NodalForce> current_, previous_;
   std::vector<Touch> touches_;
   std::vector<Hit> hits_;
   struct SlaveForce {

@@ -163,16 +163,11 @@ void TiedInterface::add_spring_forces(NodalArrays& nodes) {
       if (t.weight[a] != 0) current_.push_back({t.master[a], {-t.weight[a] * F[0], -t.weight[a] * F[1], -t.weight[a] * F[2]}});
     for (int d = 0; d < 3; ++d) resultant_[d] += F[d];
   }
-  for (const Contribution& c : current_)
-    for (int d = 0; d < 3; ++d) nodes.f[3 * size_t(c.row) + size_t(d)] += c.f[d];
+  scatter(current_, nodes.f.data());
 }
 
 double TiedInterface::work(const double* dx) const {
-  double w = 0;
-  for (const auto* list : {&previous_, &current_})
-    for (const Contribution& c : *list)
-      for (int d = 0; d < 3; ++d) w += 0.5 * c.f[d] * dx[3 * size_t(c.row) + size_t(d)];
-  return w;
+  return trapezoid_work(previous_, current_, dx);
 }
 
 }  // namespace rigkit::solver

@@ -28,6 +28,7 @@
 
 #include "contact/contact_definition.hpp"
 #include "contact/contact_surface.hpp"
+#include "contact/nodal_forces.hpp"
 #include "model/participant.hpp"
 
 namespace rigkit::solver {
@@ -74,11 +75,7 @@ class TiedInterface {
   std::vector<Tie> ties_;
   std::vector<uint32_t> slave_index_;  // each tie's slave, as an index of the slave side
   TieReport report_;
-  struct Contribution {
-    uint32_t row;
-    double f[3];
-  };
-  std::vector<Contribution> current_, previous_;
+  std::vector<NodalForce> current_, previous_;
   double resultant_[3] = {0, 0, 0};
   bool rotations_ = false;
   int64_t rotation_ties_ = 0;

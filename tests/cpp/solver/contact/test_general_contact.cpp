@@ -29,6 +29,19 @@ double truss_velocity(const RunResult& r, size_t k, int axis) {
   return v;
 }
 
+// Runs `model` (nodes 11, 12 being the moving truss, part 2; the target part
+// 1) with the truss thrown at `velocity`, under _AUTOMATIC_GENERAL over
+// both parts, for 2 ms, recording the truss's nodes.
+RunResult throw_truss(const std::string& model, const std::string& velocity, double history_interval) {
+  const std::string deck = "*KEYWORD\n" + model + kSteelTruss + "*SET_NODE_LIST\n1\n11, 12\n*INITIAL_VELOCITY\n1\n" +
+                           velocity + "\n*SET_PART_LIST\n1\n1, 2\n*CONTACT_AUTOMATIC_GENERAL_ID\n5, truss\n1, 0, 2\n\n\n"
+                           "*CONTROL_TERMINATION\n2.0e-3\n*END\n";
+  RunOptions opt;
+  opt.history_nodes = {11, 12};
+  opt.history_interval = history_interval;
+  return run(Deck::parse(deck), opt);
+}
+
 double largest_energy_drift(const RunResult& r) {
   const double e0 = r.energies.front().total();
   double drift = 0;
@@ -49,19 +62,11 @@ TEST_CASE("a truss dropped across a fixed truss bounces off it edge to edge", "[
   // duration seen in the force history, sampled at cycles, is the true one
   // less up to a step at each end (~12 cycles a contact here).
   const double v0 = 1000, z0 = 2 * kRadius + 0.5;
-  const std::string deck = "*KEYWORD\n*NODE\n1, -50.0, 0.0, 0.0\n2, 50.0, 0.0, 0.0\n" +
-                           fmt::format("11, 0.0, -50.0, {}\n12, 0.0, 50.0, {}\n", z0, z0) +
-                           "*ELEMENT_BEAM\n1, 1, 1, 2\n2, 2, 11, 12\n*PART\nA\n1, 1, 1\n*PART\nB\n2, 1, 1\n" + kSteelTruss +
-                           "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n2, 0, 1, 1, 1, 1, 1, 1\n"
-                           "*SET_NODE_LIST\n1\n11, 12\n"
-                           "*INITIAL_VELOCITY\n1\n0.0, 0.0, -1000.0\n"
-                           "*SET_PART_LIST\n1\n1, 2\n"
-                           "*CONTACT_AUTOMATIC_GENERAL_ID\n5, trusses\n1, 0, 2\n\n\n"
-                           "*CONTROL_TERMINATION\n2.0e-3\n*END\n";
-  RunOptions opt;
-  opt.history_nodes = {11, 12};
-  opt.history_interval = 1e-6;
-  const RunResult r = run(Deck::parse(deck), opt);
+  const RunResult r = throw_truss("*NODE\n1, -50.0, 0.0, 0.0\n2, 50.0, 0.0, 0.0\n" +
+                                      fmt::format("11, 0.0, -50.0, {}\n12, 0.0, 50.0, {}\n", z0, z0) +
+                                      "*ELEMENT_BEAM\n1, 1, 1, 2\n2, 2, 11, 12\n*PART\nA\n1, 1, 1\n*PART\nB\n2, 1, 1\n"
+                                      "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n2, 0, 1, 1, 1, 1, 1, 1\n",
+                                  "0.0, 0.0, -1000.0", 1e-6);
   INFO(r.stop_reason);
   REQUIRE(r.status == RunResult::Status::Completed);
   REQUIRE(r.contacts.size() == 1);
@@ -100,20 +105,12 @@ TEST_CASE("a truss thrown at a rigid plate's free edge meets its rounded edge", 
   // impact speed (1 %), energy within 2 %. The plate is fixed (MAT_RIGID,
   // all constrained).
   const double x0 = 100 + kRadius + 1.0 + 0.5;
-  const std::string deck = "*KEYWORD\n*NODE\n1, 0.0, -50.0, 0.0\n2, 100.0, -50.0, 0.0\n3, 100.0, 50.0, 0.0\n4, 0.0, 50.0, 0.0\n" +
-                           fmt::format("11, {}, 0.0, -50.0\n12, {}, 0.0, 50.0\n", x0, x0) +
-                           "*ELEMENT_SHELL\n1, 1, 1, 2, 3, 4\n*PART\nplate\n1, 2, 2\n*SECTION_SHELL\n2\n2.0\n"
-                           "*MAT_RIGID\n2, 7.85e-9, 2.0e5, 0.3\n1.0, 7, 7\n"
-                           "*ELEMENT_BEAM\n2, 2, 11, 12\n*PART\ntruss\n2, 1, 1\n" + kSteelTruss +
-                           "*SET_NODE_LIST\n1\n11, 12\n"
-                           "*INITIAL_VELOCITY\n1\n-1000.0, 0.0, 0.0\n"
-                           "*SET_PART_LIST\n1\n1, 2\n"
-                           "*CONTACT_AUTOMATIC_GENERAL_ID\n6, truss and plate\n1, 0, 2\n\n\n"
-                           "*CONTROL_TERMINATION\n2.0e-3\n*END\n";
-  RunOptions opt;
-  opt.history_nodes = {11, 12};
-  opt.history_interval = 1e-5;
-  const RunResult r = run(Deck::parse(deck), opt);
+  const RunResult r = throw_truss("*NODE\n1, 0.0, -50.0, 0.0\n2, 100.0, -50.0, 0.0\n3, 100.0, 50.0, 0.0\n4, 0.0, 50.0, 0.0\n" +
+                                      fmt::format("11, {}, 0.0, -50.0\n12, {}, 0.0, 50.0\n", x0, x0) +
+                                      "*ELEMENT_SHELL\n1, 1, 1, 2, 3, 4\n*PART\nplate\n1, 2, 2\n*SECTION_SHELL\n2\n2.0\n"
+                                      "*MAT_RIGID\n2, 7.85e-9, 2.0e5, 0.3\n1.0, 7, 7\n"
+                                      "*ELEMENT_BEAM\n2, 2, 11, 12\n*PART\ntruss\n2, 1, 1\n",
+                                  "-1000.0, 0.0, 0.0", 1e-5);
   INFO(r.stop_reason);
   REQUIRE(r.status == RunResult::Status::Completed);
   REQUIRE(r.contacts.size() == 1);
