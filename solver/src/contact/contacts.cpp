@@ -294,6 +294,11 @@ void Contacts::add_energies(Energies& e) const {
   }
 }
 
+void Contacts::restart_clock() {
+  for (Interface& f : interfaces_) f.impulse[0] = f.impulse[1] = f.impulse[2] = 0;
+  dt_prev_ = 0;
+}
+
 std::vector<uint32_t> Contacts::driven_nodes() const {
   std::vector<uint32_t> out;
   for (const Interface& f : interfaces_)

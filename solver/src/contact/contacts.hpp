@@ -38,6 +38,8 @@ class Contacts : public Participant {
   void constrain_velocities(NodalArrays& nodes, double dt_next) override;
   void add_energies(Energies& e) const override;
   std::vector<uint32_t> driven_nodes() const override;
+  // The impulses start again with the transient (the settle's velocities are not kept either).
+  void restart_clock() override;
 
   size_t size() const { return interfaces_.size(); }
   // The force the master side exerts on the slave side (this cycle), and the

@@ -54,6 +54,9 @@ class Participant {
   // Nodes (rows) whose velocity constrain_velocities() sets: the velocity
   // update skips them and their mass is counted at the nodes that carry it.
   virtual std::vector<uint32_t> driven_nodes() const { return {}; }
+  // The transient starts after a settle: the clock restarts at 0 (what the
+  // participant sums over time, such as an impulse, starts again).
+  virtual void restart_clock() {}
 };
 
 }  // namespace rigkit::solver

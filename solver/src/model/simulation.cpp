@@ -56,6 +56,7 @@ void Simulation::restart_clock() {
   std::fill(dx_prev_.begin(), dx_prev_.end(), 0.0);
   std::fill(fext_prev_.begin(), fext_prev_.end(), 0.0);
   largest_step_ = std::numeric_limits<double>::infinity();  // the searches check exactly once
+  for (Participant* p : couplings_.participants) p->restart_clock();
   u_ref_.clear();
 }
 
