@@ -4,9 +4,25 @@
 #include <fmt/format.h>
 #include <string>
 
+#include <catch2/catch.hpp>
+
+#include "rigkit/core/deck.hpp"
 #include "rigkit/solver/run.hpp"
 
 namespace rigkit::solver::test {
+
+// Runs deck text with histories every `history_interval` (and of
+// `history_nodes`), and requires that it completed.
+inline RunResult run_to_completion(const std::string& deck, double history_interval,
+                                   std::vector<int64_t> history_nodes = {}) {
+  RunOptions opt;
+  opt.history_interval = history_interval;
+  opt.history_nodes = std::move(history_nodes);
+  RunResult r = run(Deck::parse(deck), opt);
+  INFO(r.stop_reason);
+  REQUIRE(r.status == RunResult::Status::Completed);
+  return r;
+}
 
 // A column of `n` cubic hex elements of size a along z, its bottom at z0,
 // nodes from `first_node` (four per layer), elements from `first_element`, part `pid`.

@@ -6,6 +6,7 @@
 
 #include "rigkit/core/deck.hpp"
 #include "rigkit/solver/run.hpp"
+#include "contact_decks.hpp"
 
 using namespace rigkit;
 using namespace rigkit::solver;
@@ -24,11 +25,7 @@ TEST_CASE("after a settle a mass rests on its support with its weight and the im
       "*LOAD_BODY_Z\n1, 1.0\n*DEFINE_CURVE\n1, 2\n0.0, 9810.0\n10.0, 9810.0\n"
       "*CONTROL_DYNAMIC_RELAXATION\n100, 1.0e-8, 0.995, 10.0\n*CONTROL_TIMESTEP\n1.0e-6\n"
       "*CONTROL_TERMINATION\n1.0e-3\n*END\n";
-  RunOptions opt;
-  opt.history_interval = 1e-4;
-  const RunResult r = run(Deck::parse(deck), opt);
-  INFO(r.stop_reason);
-  REQUIRE(r.status == RunResult::Status::Completed);
+  const RunResult r = rigkit::solver::test::run_to_completion(deck, 1e-4);
   CHECK(r.relaxation_converged);
   CHECK(r.relaxation_cycles > 0);
   const double weight = 1e-3 * 9810;

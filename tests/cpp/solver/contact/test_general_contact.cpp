@@ -9,6 +9,7 @@
 
 #include "rigkit/core/deck.hpp"
 #include "rigkit/solver/run.hpp"
+#include "contact_decks.hpp"
 
 using namespace rigkit;
 using namespace rigkit::solver;
@@ -36,10 +37,9 @@ RunResult throw_truss(const std::string& model, const std::string& velocity, dou
   const std::string deck = "*KEYWORD\n" + model + kSteelTruss + "*SET_NODE_LIST\n1\n11, 12\n*INITIAL_VELOCITY\n1\n" +
                            velocity + "\n*SET_PART_LIST\n1\n1, 2\n*CONTACT_AUTOMATIC_GENERAL_ID\n5, truss\n1, 0, 2\n\n\n"
                            "*CONTROL_TERMINATION\n2.0e-3\n*END\n";
-  RunOptions opt;
-  opt.history_nodes = {11, 12};
-  opt.history_interval = history_interval;
-  return run(Deck::parse(deck), opt);
+  RunResult r = rigkit::solver::test::run_to_completion(deck, history_interval, {11, 12});
+  REQUIRE(r.contacts.size() == 1);
+  return r;
 }
 
 double largest_energy_drift(const RunResult& r) {
@@ -67,9 +67,6 @@ TEST_CASE("a truss dropped across a fixed truss bounces off it edge to edge", "[
                                       "*ELEMENT_BEAM\n1, 1, 1, 2\n2, 2, 11, 12\n*PART\nA\n1, 1, 1\n*PART\nB\n2, 1, 1\n"
                                       "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n2, 0, 1, 1, 1, 1, 1, 1\n",
                                   "0.0, 0.0, -1000.0", 1e-6);
-  INFO(r.stop_reason);
-  REQUIRE(r.status == RunResult::Status::Completed);
-  REQUIRE(r.contacts.size() == 1);
   CHECK(r.contacts[0].edges == 2);
   CHECK(r.contacts[0].beams == 2);
   CHECK(r.contacts[0].initial_edge_overlaps == 0);
@@ -111,9 +108,6 @@ TEST_CASE("a truss thrown at a rigid plate's free edge meets its rounded edge", 
                                       "*MAT_RIGID\n2, 7.85e-9, 2.0e5, 0.3\n1.0, 7, 7\n"
                                       "*ELEMENT_BEAM\n2, 2, 11, 12\n*PART\ntruss\n2, 1, 1\n",
                                   "-1000.0, 0.0, 0.0", 1e-5);
-  INFO(r.stop_reason);
-  REQUIRE(r.status == RunResult::Status::Completed);
-  REQUIRE(r.contacts.size() == 1);
   CHECK(r.contacts[0].edges == 5);  // four free plate edges and the truss
   const size_t last = r.nodes.front().time.size() - 1;
   CHECK(truss_velocity(r, last, 0) == Approx(1000).epsilon(0.01));

@@ -7,6 +7,7 @@
 
 #include "rigkit/core/deck.hpp"
 #include "rigkit/solver/run.hpp"
+#include "contact_decks.hpp"
 
 using namespace rigkit;
 using namespace rigkit::solver;
@@ -89,11 +90,7 @@ TEST_CASE("two plates stuck by a tiebreak spin together and the interface stores
        "*INITIAL_VELOCITY_GENERATION\n5, 1, 100.0, 0.0, 0.0, 0.0\n0.0, 0.0, 0.5, 0.0, 1.0, 0.0\n"
        "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_TIEBREAK_ID\n1, glued\n2, 1, 3, 3\n\n\n1\n"
        "*CONTROL_TERMINATION\n0.02\n*END\n";
-  RunOptions opt;
-  opt.history_interval = 5e-4;
-  const RunResult r = run(Deck::parse(s), opt);
-  INFO(r.stop_reason);
-  REQUIRE(r.status == RunResult::Status::Completed);
+  const RunResult r = rigkit::solver::test::run_to_completion(s, 5e-4);
   REQUIRE(r.contacts.size() == 1);
   CHECK(r.contacts[0].stuck > 0);
   const double e0 = r.energies.front().total();
