@@ -144,24 +144,27 @@ struct Builder {
   struct PartContact {
     double fs = 0, fd = 0, dc = 0, vc = 0, optt = 0, sft = 0, ssf = 1;
   };
-  tsl::robin_map<int64_t, PartContact> part_contacts;
+  tsl::robin_map<int64_t, PartContact> part_contacts;  // as resolved, defaults applied
+  PartContact default_part_contact;
   bool part_contacts_read = false;
-  PartContact part_contact(int64_t pid) {
-    if (!part_contacts_read) {
-      part_contacts_read = true;
-      for (const Record& r : records_with_base(deck, "PART"))
-        if (has_option(r.keyword(), "CONTACT") && r.value("pid"))
-          part_contacts[effective_id(deck, r, "pid", "part")] =
-              PartContact{r.real("fs", 0),   r.real("fd", 0),  r.real("dc", 0), r.real("vc", 0),
-                          r.real("optt", 0), r.real("sft", 0), r.real("ssf", 0)};
-    }
-    auto it = part_contacts.find(pid);
-    PartContact p = it != part_contacts.end() ? it->second
-                                              : PartContact{controls.sfric, controls.dfric, controls.edc, controls.vfc, 0, 0, 0};
+  PartContact with_defaults(PartContact p) const {
     if (!(p.optt > 0)) p.optt = controls.th;
     if (!(p.sft > 0)) p.sft = controls.th_sf;
     if (!(p.ssf > 0)) p.ssf = controls.pen_sf > 0 ? controls.pen_sf : 1;
     return p;
+  }
+  const PartContact& part_contact(int64_t pid) {
+    if (!part_contacts_read) {
+      part_contacts_read = true;
+      default_part_contact = with_defaults(PartContact{controls.sfric, controls.dfric, controls.edc, controls.vfc, 0, 0, 0});
+      for (const Record& r : records_with_base(deck, "PART"))
+        if (has_option(r.keyword(), "CONTACT") && r.value("pid"))
+          part_contacts[effective_id(deck, r, "pid", "part")] =
+              with_defaults(PartContact{r.real("fs", 0), r.real("fd", 0), r.real("dc", 0), r.real("vc", 0),
+                                        r.real("optt", 0), r.real("sft", 0), r.real("ssf", 0)});
+    }
+    auto it = part_contacts.find(pid);
+    return it != part_contacts.end() ? it->second : default_part_contact;
   }
 
   // What the contact card says of one side: SST/MST, SLSFAC x SFS/SFM, SFST/SFMT.
@@ -171,7 +174,7 @@ struct Builder {
 
   // A shell's contact thickness (see the header for the order of the rules).
   double contact_thickness(const uint32_t* n, const SegmentSource& src, int64_t pid, const SideFactors& f) {
-    const PartContact pc = part_contact(pid);
+    const PartContact& pc = part_contact(pid);
     double t = shell_thickness(src.element, src.part) * (pc.sft > 0 ? pc.sft : f.thickness_scale);
     if (c.single_surface() && controls.ssthk == 0) {
       double shortest = kInf;
@@ -400,7 +403,7 @@ struct Builder {
       const uint32_t p = beams.nodes(e)[0], q = beams.nodes(e)[1];
       const double length = norm(sub(at(x0(), p), at(x0(), q)));
       if (!(length > 0)) continue;
-      const PartContact pc = part_contact(pid);
+      const PartContact& pc = part_contact(pid);
       // The radius of a circle of the section's area (OPTT: the contact diameter).
       const double radius = pc.optt > 0 ? 0.5 * pc.optt : std::sqrt(area / std::numbers::pi) * (pc.sft > 0 ? pc.sft : f.thickness_scale);
       const double k = f.penalty_scale * pc.ssf * bulk(pid, s.where) * area / length;

@@ -120,13 +120,13 @@ std::unique_ptr<Contacts> Contacts::build(const Deck& deck, Model& model, const 
   }
   if (any_sliding)
     approximations.push_back(
-        any_general ? "contact: node-to-segment penalty, and edge to edge only in _GENERAL (beams and free shell edges), so "
-                      "elsewhere an edge can pass through an edge, and anywhere the middle of a beam or a free edge through a "
-                      "segment larger than the nodes around it, without a force; a node is let go past the depth limit (the "
-                      "far face of a shell's contact thickness, or half a solid face's size beyond it)"
-                    : "contact: node-to-segment penalty only (no segment-to-segment or edge-to-edge check), so an edge can pass "
-                      "through an edge or a segment larger than the nodes around it without a force; a node is let go past the "
-                      "depth limit (the far face of a shell's contact thickness, or half a solid face's size beyond it)");
+        std::string(any_general ? "contact: node-to-segment penalty, and edge to edge only in _GENERAL (beams and free shell "
+                                  "edges), so elsewhere an edge can pass through an edge, and anywhere the middle of a beam or a "
+                                  "free edge through a segment larger than the nodes around it, without a force"
+                                : "contact: node-to-segment penalty only (no segment-to-segment or edge-to-edge check), so an "
+                                  "edge can pass through an edge or a segment larger than the nodes around it without a force") +
+        "; a node is let go past the depth limit (the far face of a shell's contact thickness, or half a solid face's size "
+        "beyond it)");
   if (any_general)
     approximations.push_back(
         "_AUTOMATIC_GENERAL: a beam's contact radius is that of a circle of its section's area (OPTT on *PART_CONTACT gives "

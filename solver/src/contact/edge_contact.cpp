@@ -209,7 +209,7 @@ void EdgePass::add_forces(const ForceStage& stage, NodalArrays& nodes) {
   for (size_t q = 0; q < pairs_.size(); ++q) {
     const auto [a, b] = pairs_[q];
     const Hit& h = hits_[q];
-    auto tracked = tracked_.find(pair_key(a, b));
+    auto tracked = tracked_.empty() ? tracked_.end() : tracked_.find(pair_key(a, b));
     if (!h.touching) {
       if (tracked != tracked_.end()) tracked_.erase(tracked);  // apart: its tracked overlap is gone
       continue;

@@ -84,10 +84,21 @@ void PenaltyPass::skip_same_rigid_body(const std::vector<int32_t>& body_of_node)
 }
 
 void PenaltyPass::sort_if_needed(const double* x, double largest_step) {
-  if (!search_.needs_sort(x, slave_, largest_step)) return;
+  if (search_.needs_sort(x, slave_, largest_step)) sort(x);
+}
+
+void PenaltyPass::sort(const double* x) {
   search_.sort(x, master_, slave_, margin_, candidates_);
   drop_pairs_that_cannot_touch();
   list_within_reach();
+}
+
+// Slave i touches nothing: it forgets its side, segment, tracked penetration and friction spring.
+void PenaltyPass::release(size_t i) {
+  segment_[i] = -1;
+  side_[i] = 0;
+  initial_[i] = 0;
+  tangential_[3 * i] = tangential_[3 * i + 1] = tangential_[3 * i + 2] = 0;
 }
 
 // A node's own segments, its single-surface neighbourhood and its rigid
@@ -126,10 +137,7 @@ void PenaltyPass::list_within_reach() {
   within_reach_.clear();
   for (size_t i = 0; i < slave_.rows.size(); ++i) {
     if (stuck_.empty() && candidates_.offset[i] == candidates_.offset[i + 1]) {
-      segment_[i] = -1;
-      side_[i] = 0;
-      initial_[i] = 0;
-      tangential_[3 * i] = tangential_[3 * i + 1] = tangential_[3 * i + 2] = 0;
+      release(i);
       continue;
     }
     within_reach_.push_back(uint32_t(i));
@@ -214,9 +222,7 @@ PenaltyPass::Hit PenaltyPass::closest(const double* x, const double* dx_prev, si
 InitialPenetrations PenaltyPass::initial_check(NodalArrays& nodes, const std::vector<uint8_t>& movable,
                                                const std::vector<int64_t>& node_ids) {
   InitialPenetrations out;
-  search_.sort(nodes.x.data(), master_, slave_, margin_, candidates_);
-  drop_pairs_that_cannot_touch();
-  list_within_reach();
+  sort(nodes.x.data());
   for (size_t i = 0; i < slave_.rows.size(); ++i) {
     if (c_.tiebreak && stick_at_start(nodes.x.data(), i)) continue;
     const Hit h = closest(nodes.x.data(), nullptr, i);
@@ -261,14 +267,12 @@ double PenaltyPass::pair_stiffness(size_t i, uint32_t seg, double m_slave, doubl
 // (side, segment, tracked penetration, friction spring): it touches nothing
 // that another slave touches, so slaves respond in parallel. False: no force.
 bool PenaltyPass::respond(size_t i, const Hit& h, const NodalArrays& nodes, double dt, double F[3], double& soft_ratio) {
-  double* ft = &tangential_[3 * i];
-  segment_[i] = h.segment;
   if (h.segment < 0) {
-    side_[i] = 0;
-    initial_[i] = 0;
-    ft[0] = ft[1] = ft[2] = 0;
+    release(i);
     return false;
   }
+  double* ft = &tangential_[3 * i];
+  segment_[i] = h.segment;
   const uint32_t r = slave_.rows[i];
   const uint32_t* seg = &master_.nodes[4 * size_t(h.segment)];
   // Tracked initial penetration (IGNORE 1, 2): only what goes deeper pushes;

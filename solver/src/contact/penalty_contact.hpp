@@ -104,6 +104,8 @@ class PenaltyPass {
   double pair_stiffness(size_t i, uint32_t k, double m_slave, double m_master, double dt, double& soft_ratio) const;
   bool respond(size_t i, const Hit& hit, const NodalArrays& nodes, double dt, double F[3], double& soft_ratio);
   void sort_if_needed(const double* x, double largest_step);
+  void sort(const double* x);
+  void release(size_t i);
   void list_within_reach();
   void drop_pairs_that_cannot_touch();
   double master_area(size_t k, const double* x) const;

@@ -37,9 +37,12 @@ class DiscreteBlock : public ElementBlock {
   // (CNRB nodes). The body is shared by the `ends_on_body[b]` discrete element
   // ends on it (springs in parallel on one mass), so each end gets that
   // share: the element-by-element step then stays stable for the body.
-  virtual void use_rigid_body_masses(const RigidBodies& bodies, const double* x, const std::vector<int32_t>& ends_on_body) = 0;
+  // `body_of_node`: each node row's body (-1 none).
+  virtual void use_rigid_body_masses(const RigidBodies& bodies, const double* x, const std::vector<int32_t>& body_of_node,
+                                     const std::vector<int32_t>& ends_on_body) = 0;
   // A node whose translations (rotations, for DRO = 1) are all fixed needs
   // no mass: it does not move, and the element's step is set by its other end.
+  // The block keeps a reference: `fixed_dofs` must outlive it.
   virtual void use_fixed_nodes(const std::vector<uint8_t>& fixed_dofs) = 0;
 
   // An element end with nothing to move it: no mass (or, DRO = 1, no rotary

@@ -145,44 +145,56 @@ class SpringDamperBlock final : public DiscreteBlock {
     mass_ = mass;
     rotary_ = rotary_inertia;
   }
-  void use_rigid_body_masses(const RigidBodies& bodies, const double* x, const std::vector<int32_t>& ends_on_body) override {
+  void use_rigid_body_masses(const RigidBodies& bodies, const double* x, const std::vector<int32_t>& body_of_node,
+                             const std::vector<int32_t>& ends_on_body) override {
     end_mass_.assign(2 * elements_.size(), -1.0);
     end_rotary_.assign(2 * elements_.size(), -1.0);
-    tsl::robin_map<uint32_t, uint32_t> body_of;
-    for (size_t b = 0; b < bodies.size(); ++b)
-      for (uint32_t row : bodies.body(b).nodes) body_of[row] = uint32_t(b);
-    for (size_t i = 0; i < elements_.size(); ++i)
-      for (int k = 0; k < 2; ++k) {
-        const uint32_t row = conn_[2 * i + size_t(k)], other = conn_[2 * i + size_t(1 - k)];
-        auto it = body_of.find(row);
-        if (it == body_of.end()) continue;
-        const RigidBodyState& s = bodies.body(it->second);
+    // Each body's principal inertias (the ones that are not zero), once.
+    struct Principal {
+      Eigen::Vector3d lambda;
+      Eigen::Matrix3d axes;
+      double tiny = 0, smallest = std::numeric_limits<double>::infinity();
+    };
+    std::vector<std::optional<Principal>> principal(bodies.size());
+    auto principal_of = [&](size_t b) -> const Principal& {
+      if (!principal[b]) {
+        const RigidBodyState& s = bodies.body(b);
         Eigen::Matrix3d j;
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) j(r, c) = s.inertia[3 * r + c];
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(j);
-        const Eigen::Vector3d lambda = principal.eigenvalues();
-        const double tiny = 1e-12 * std::max(lambda.maxCoeff(), 0.0);
-        double smallest = std::numeric_limits<double>::infinity();  // smallest principal inertia that is not zero
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(j);
+        Principal p{solver.eigenvalues(), solver.eigenvectors()};
+        p.tiny = 1e-12 * std::max(p.lambda.maxCoeff(), 0.0);
         for (int a = 0; a < 3; ++a)
-          if (lambda(a) > tiny) smallest = std::min(smallest, lambda(a));
+          if (p.lambda(a) > p.tiny) p.smallest = std::min(p.smallest, p.lambda(a));
+        principal[b] = p;
+      }
+      return *principal[b];
+    };
+    for (size_t i = 0; i < elements_.size(); ++i)
+      for (int k = 0; k < 2; ++k) {
+        const uint32_t row = conn_[2 * i + size_t(k)], other = conn_[2 * i + size_t(1 - k)];
+        if (row >= body_of_node.size() || body_of_node[row] < 0) continue;
+        const size_t b = size_t(body_of_node[row]);
+        const RigidBodyState& s = bodies.body(b);
+        const Principal& p = principal_of(b);
         const Eigen::Vector3d r(x[3 * size_t(row)] - s.cg[0], x[3 * size_t(row) + 1] - s.cg[1], x[3 * size_t(row) + 2] - s.cg[2]);
         Eigen::Vector3d n(x[3 * size_t(other)] - x[3 * size_t(row)], x[3 * size_t(other) + 1] - x[3 * size_t(row) + 1],
                           x[3 * size_t(other) + 2] - x[3 * size_t(row) + 2]);
         double mobility = 1 / s.mass;
         if (n.norm() > kCoincident * std::max(1.0, r.norm())) {
-          const Eigen::Vector3d w = principal.eigenvectors().transpose() * r.cross(n.normalized());
+          const Eigen::Vector3d w = p.axes.transpose() * r.cross(n.normalized());
           for (int a = 0; a < 3; ++a)
-            if (lambda(a) > tiny) mobility += w(a) * w(a) / lambda(a);
-        } else if (std::isfinite(smallest)) {
-          mobility += r.squaredNorm() / smallest;  // no axis: the direction the body gives most easily
+            if (p.lambda(a) > p.tiny) mobility += w(a) * w(a) / p.lambda(a);
+        } else if (std::isfinite(p.smallest)) {
+          mobility += r.squaredNorm() / p.smallest;  // no axis: the direction the body gives most easily
         }
-        const double share = double(std::max<int32_t>(1, ends_on_body[it->second]));
+        const double share = double(std::max<int32_t>(1, ends_on_body[b]));
         end_mass_[2 * i + size_t(k)] = 1 / mobility / share;
-        end_rotary_[2 * i + size_t(k)] = std::isfinite(smallest) ? smallest / share : 0.0;
+        end_rotary_[2 * i + size_t(k)] = std::isfinite(p.smallest) ? p.smallest / share : 0.0;
       }
   }
-  void use_fixed_nodes(const std::vector<uint8_t>& fixed_dofs) override { fixed_ = fixed_dofs; }
+  void use_fixed_nodes(const std::vector<uint8_t>& fixed_dofs) override { fixed_ = &fixed_dofs; }
   std::vector<MasslessEnd> massless_ends() const override {
     std::vector<MasslessEnd> out;
     for (size_t i = 0; i < elements_.size(); ++i)
@@ -285,7 +297,7 @@ class SpringDamperBlock final : public DiscreteBlock {
   double moving_mass(size_t i, int k) const {
     const uint32_t row = conn_[2 * i + size_t(k)];
     const uint8_t held = section_.rotational ? 0x38 : 0x07;
-    if (row < fixed_.size() && (fixed_[row] & held) == held) return std::numeric_limits<double>::infinity();
+    if (fixed_ && row < fixed_->size() && ((*fixed_)[row] & held) == held) return std::numeric_limits<double>::infinity();
     const auto& body = section_.rotational ? end_rotary_ : end_mass_;
     if (!body.empty() && body[2 * i + size_t(k)] >= 0) return body[2 * i + size_t(k)];
     const double* m = section_.rotational ? rotary_ : mass_;
@@ -293,7 +305,7 @@ class SpringDamperBlock final : public DiscreteBlock {
   }
 
   int64_t part_;
-  std::vector<uint8_t> fixed_;  // per node: its fixed DOFs (bits 0-2 translations, 3-5 rotations)
+  const std::vector<uint8_t>* fixed_ = nullptr;  // per node: its fixed DOFs (bits 0-2 translations, 3-5 rotations); the constraints'
   std::vector<int64_t> ids_;
   std::vector<uint32_t> conn_;
   Section section_;

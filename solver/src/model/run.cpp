@@ -90,14 +90,12 @@ std::vector<uint32_t> history_rows(const Deck& deck, const Model& model, const S
 
 // Springs and dampers are massless: each end needs mass from something else
 // (an element, *ELEMENT_MASS, a rigid body), or its stable step is 0.
-void check_spring_masses(Model& model, const RigidBodies* rigid, const Constraints& constraints) {
+void check_spring_masses(Model& model, const RigidBodies* rigid, const std::vector<int32_t>& body_of,
+                         const Constraints& constraints) {
   std::vector<Diagnostic> problems;
   // How many discrete element ends each rigid body carries (they share its mass).
   std::vector<int32_t> ends_on_body(rigid ? rigid->size() : 0, 0);
   if (rigid) {
-    std::vector<int32_t> body_of(model.nodes.size(), -1);
-    for (size_t b = 0; b < rigid->size(); ++b)
-      for (uint32_t r : rigid->body(b).nodes) body_of[r] = int32_t(b);
     for (auto& b : model.blocks)
       if (dynamic_cast<DiscreteBlock*>(b.get()))
         for (size_t q = 0; q < b->size() * size_t(b->nodes_per_element()); ++q)
@@ -106,7 +104,7 @@ void check_spring_masses(Model& model, const RigidBodies* rigid, const Constrain
   for (auto& b : model.blocks) {
     auto* d = dynamic_cast<DiscreteBlock*>(b.get());
     if (!d) continue;
-    if (rigid) d->use_rigid_body_masses(*rigid, model.nodes.x.data(), ends_on_body);
+    if (rigid) d->use_rigid_body_masses(*rigid, model.nodes.x.data(), body_of, ends_on_body);
     d->use_fixed_nodes(constraints.fixed_dofs());
     for (const DiscreteBlock::MasslessEnd& e : d->massless_ends()) {
       const ResolvedPart* part = model.resolved.part(d->part_id());
@@ -192,12 +190,13 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     rigid.load_bodies(std::move(loaded));
   }
   if (constraints.has_rigid_motion()) constraints.bind_rigid_bodies(rigid, model);
-  check_spring_masses(model, couplings.rigid, constraints);
-  // Contacts and ties (ties move their slaves' masses to the master nodes).
+  // Each node row's rigid body (-1 none): the springs' masses and the contacts need it.
   std::vector<int32_t> rigid_body(model.nodes.size(), -1);
   if (couplings.rigid)
     for (size_t b = 0; b < rigid.size(); ++b)
       for (uint32_t r : rigid.body(b).nodes) rigid_body[r] = int32_t(b);
+  check_spring_masses(model, couplings.rigid, rigid_body, constraints);
+  // Contacts and ties (ties move their slaves' masses to the master nodes).
   std::unique_ptr<Contacts> contacts =
       Contacts::build(deck, model, sets, rigid_body, constraints.prescribed_nodes(), opt.skip_contact, result.approximations);
   result.model_mass = moving_mass(model, couplings.rigid, contacts ? contacts->driven_nodes() : std::vector<uint32_t>{});
