@@ -38,6 +38,7 @@ add_library(rigkit_core STATIC
   src/append_rows.cpp
   src/keyword_text.cpp
   src/records.cpp
+  src/record_edit.cpp
   src/affine.cpp
   src/transform.cpp
   src/file_frames.cpp

@@ -3,7 +3,6 @@ add_library(rigkit_morph STATIC
   src/region.cpp
   src/selection.cpp
   src/set_members.cpp
-  src/field_edit.cpp
   src/geometry_followers.cpp
   src/initial_stress_follower.cpp
   src/transform_selection.cpp

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "field_edit.hpp"
+#include "rigkit/core/record_edit.hpp"
 #include "rigkit/core/records.hpp"
 
 namespace rigkit::morph::detail {

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "field_edit.hpp"
+#include "rigkit/core/record_edit.hpp"
 #include "geometry_followers.hpp"
 #include "rigkit/core/records.hpp"
 #include "rigkit/core/resolve.hpp"

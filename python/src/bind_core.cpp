@@ -11,6 +11,7 @@
 #include "rigkit/core/check.hpp"
 #include "rigkit/core/deck.hpp"
 #include "rigkit/core/keyword_text.hpp"
+#include "rigkit/core/record_edit.hpp"
 #include "rigkit/core/records.hpp"
 #include "rigkit/core/reference_index.hpp"
 #include "rigkit/core/renumber.hpp"
@@ -294,6 +295,23 @@ void bind_core(py::module_& m) {
         py::gil_scoped_release release;
         flatten(d, out);
       }, py::arg("path"), "Write one file with every include inlined.")
+      .def("write_fields", [](Deck& d, const py::list& writes) {
+        std::vector<FieldWrite> ws;
+        for (const py::handle& item : writes) {
+          const py::dict w = item.cast<py::dict>();
+          FieldWrite fw;
+          fw.keyword.file = w["file"].cast<uint32_t>();
+          fw.keyword.keyword = w["keyword"].cast<uint32_t>();
+          fw.first_card = w["first_card"].cast<uint32_t>();
+          fw.field = w["field"].cast<std::string>();
+          fw.value = w["value"].cast<double>();
+          ws.push_back(std::move(fw));
+        }
+        return write_fields(d, ws);
+      }, py::arg("writes"),
+         "Set record fields: each write is {file, keyword, first_card, field, value} (the record whose first card "
+         "is card first_card of keyword `keyword` of file `file`). Only changed cards are re-formatted. Returns "
+         "one sentence per write that could not be made.")
       .def("render", [](const Deck& d, uint32_t file) {
         if (file >= d.files().size()) throw py::index_error("no such file");
         return py::bytes(render_file(d, file));

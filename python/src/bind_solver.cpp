@@ -179,6 +179,76 @@ py::dict final_state(const Deck& deck, const solver::RunResult& r) {
   return d;
 }
 
+// The settled state (RunOptions::capture_state): element states flattened
+// into arrays (points[i] rows of stress/plastic_strain/zeta per element, in
+// order), the field edits and airbag states as dicts.
+py::dict settled_dict(const solver::SettledState& s) {
+  std::vector<int64_t> ids, parts, points;
+  std::vector<uint8_t> shell;
+  std::vector<double> stress, eps, zeta;
+  for (const solver::ElementState& e : s.elements) {
+    ids.push_back(e.element_id);
+    parts.push_back(e.part_id);
+    shell.push_back(e.shell ? 1 : 0);
+    points.push_back(int64_t(e.plastic_strain.size()));
+    stress.insert(stress.end(), e.stress.begin(), e.stress.end());
+    eps.insert(eps.end(), e.plastic_strain.begin(), e.plastic_strain.end());
+    if (e.shell) zeta.insert(zeta.end(), e.zeta.begin(), e.zeta.end());
+    else zeta.insert(zeta.end(), e.plastic_strain.size(), 0.0);
+  }
+  py::dict d;
+  d["element_id"] = to_numpy(ids);
+  d["part_id"] = to_numpy(parts);
+  d["shell"] = to_numpy(shell);
+  d["points"] = to_numpy(points);
+  py::array_t<double> st({static_cast<py::ssize_t>(eps.size()), py::ssize_t(6)});
+  std::copy(stress.begin(), stress.end(), st.mutable_data());
+  d["stress"] = st;
+  d["plastic_strain"] = to_numpy(eps);
+  d["zeta"] = to_numpy(zeta);
+  py::list edits;
+  for (const solver::FieldEdit& e : s.edits) {
+    py::dict x;
+    x["file"] = e.file;
+    x["keyword"] = e.keyword;
+    x["first_card"] = e.first_card;
+    x["field"] = e.field;
+    x["value"] = e.value;
+    x["why"] = e.why;
+    edits.append(x);
+  }
+  d["edits"] = edits;
+  py::list bags;
+  for (const solver::AirbagState& a : s.airbags) {
+    py::dict x;
+    x["id"] = a.id;
+    x["pressure"] = a.pressure;
+    x["volume"] = a.volume;
+    x["initial_volume"] = a.initial_volume;
+    bags.append(x);
+  }
+  d["airbags"] = bags;
+  d["not_kept"] = s.not_kept;
+  return d;
+}
+
+py::dict relaxation_dict(const solver::RunResult& r) {
+  std::vector<int64_t> cycle;
+  std::vector<double> time, kinetic, ratio;
+  for (const solver::RelaxationSample& x : r.relaxation) {
+    cycle.push_back(x.cycle);
+    time.push_back(x.time);
+    kinetic.push_back(x.kinetic);
+    ratio.push_back(x.ratio);
+  }
+  py::dict d;
+  d["cycle"] = to_numpy(cycle);
+  d["time"] = to_numpy(time);
+  d["kinetic"] = to_numpy(kinetic);
+  d["ratio"] = to_numpy(ratio);
+  return d;
+}
+
 py::dict result_dict(const Deck& deck, const solver::RunResult& r) {
   py::dict d;
   d["status"] = status_name(r.status);
@@ -241,6 +311,12 @@ py::dict result_dict(const Deck& deck, const solver::RunResult& r) {
   d["contact_forces"] = contact_forces_list(r);
   d["final"] = final_state(deck, r);
   d["wall_seconds"] = r.wall_seconds;
+  d["relaxation"] = relaxation_dict(r);
+  d["settle_ramped"] = r.settle_ramped;
+  d["settle_external_work"] = r.settle_external_work;
+  d["peak_node_speed"] = r.peak_node_speed;
+  d["body_acceleration"] = py::make_tuple(r.body_acceleration[0], r.body_acceleration[1], r.body_acceleration[2]);
+  d["settled"] = settled_dict(r.settled);
   return d;
 }
 
@@ -303,9 +379,13 @@ void bind_solver(py::module_& m) {
       "run",
       [](const Deck& deck, double end_time, int threads, bool skip_contact, const std::string& settle,
          double damped_settle_fraction, double history_interval, std::vector<int64_t> history_nodes,
-         py::object progress) {
+         py::object progress, bool settle_only, double settle_ramp, bool capture_state, bool initial_velocities) {
         solver::RunOptions o = run_options(end_time, threads, skip_contact, settle, damped_settle_fraction,
                                            history_interval, std::move(history_nodes));
+        o.settle_only = settle_only;
+        o.settle_ramp = settle_ramp;
+        o.capture_state = capture_state;
+        o.initial_velocities = initial_velocities;
         // The first Python error raised while the solver runs; it ends the run.
         std::optional<py::error_already_set> failure;
         o.progress = [&](const solver::Progress& p) -> bool {
@@ -338,6 +418,8 @@ void bind_solver(py::module_& m) {
       py::arg("deck"), py::arg("end_time") = -1.0, py::arg("threads") = 0, py::arg("skip_contact") = false,
       py::arg("settle") = "deck", py::arg("damped_settle_fraction") = 0.05, py::arg("history_interval") = -1.0,
       py::arg("history_nodes") = std::vector<int64_t>{}, py::arg("progress") = py::none(),
+      py::arg("settle_only") = false, py::arg("settle_ramp") = 0.0, py::arg("capture_state") = false,
+      py::arg("initial_velocities") = true,
       "Run a deck with the explicit solver (GIL released). progress(dict) is called every few hundred cycles; "
       "returning a false value other than None stops the run (status 'stopped'), raising stops it and "
       "re-raises. Unsupported keywords "

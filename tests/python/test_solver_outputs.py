@@ -252,8 +252,8 @@ def test_nodesin_rounds_only_what_does_not_fit(tmp_path):
     # -1.2345678901234567e-305 needs 24 characters; the long field has 20,
     # which hold 13 significant digits: relative error <= 5e-13.
     wide = -1.2345678901234567e-305
-    assert outputs.fit_coordinate(0.12345678901234568) == 0.12345678901234568  # 19 characters: kept
-    fitted = outputs.fit_coordinate(wide)
+    assert outputs.fit_long_field(0.12345678901234568) == 0.12345678901234568  # 19 characters: kept
+    fitted = outputs.fit_long_field(wide)
     assert len(repr(fitted)) <= 20 and abs(fitted - wide) <= 5e-13 * abs(wide)
     d = native_result()
     d["final"] = dict(d["final"], xyz=np.array([[wide, 1.0, 2.0], [0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]))

@@ -12,25 +12,14 @@ import subprocess
 import sys
 
 import rigkit
+import settle_decks
 
 SETTLE_ROW = "The settling phase (dynamic relaxation or damped settle) converged"
 
 
 def block_on_springs(drterm: float) -> str:
-    corners = [(0, 0), (1, 0), (1, 1), (0, 1)]
-    lines = ["*KEYWORD", "*NODE"]
-    lines += [f"{i + 1}, {x}, {y}, 0.5" for i, (x, y) in enumerate(corners)]
-    lines += [f"{i + 5}, {x}, {y}, 1.5" for i, (x, y) in enumerate(corners)]
-    lines += [f"{i + 11}, {x}, {y}, 0.0" for i, (x, y) in enumerate(corners)]
-    lines += ["*ELEMENT_SOLID", "1, 1, 1, 2, 3, 4, 5, 6, 7, 8", "*PART", "block", "1, 1, 1",
-              "*SECTION_SOLID", "1, 1", "*MAT_RIGID", "1, 1000.0, 1.0e9, 0.0", "1.0, 4, 7", "*ELEMENT_DISCRETE"]
-    lines += [f"{i + 1}, 2, {i + 11}, {i + 1}, 0, 1.0" for i in range(4)]
-    lines += ["*PART", "springs", "2, 2, 2", "*SECTION_DISCRETE", "2, 0", "0.0, 0.0", "*MAT_SPRING_ELASTIC", "2, 1.0e6",
-              "*SET_NODE_LIST", "20", "11, 12, 13, 14", "*BOUNDARY_SPC_SET", "20, 0, 1, 1, 1, 1, 1, 1",
-              "*LOAD_BODY_Z", "1, 1.0", "*DEFINE_CURVE", "1, 2", "0.0, 9.81", "100.0, 9.81",
-              "*CONTROL_DYNAMIC_RELAXATION", f"100, 1.0e-8, 0.995, {drterm}", "*DATABASE_GLSTAT", "0.001",
-              "*CONTROL_TERMINATION", "0.01", "*END"]
-    return "\n".join(lines) + "\n"
+    return settle_decks.block_on_springs(2, ["*CONTROL_DYNAMIC_RELAXATION", f"100, 1.0e-8, 0.995, {drterm}",
+                                             "*DATABASE_GLSTAT", "0.001", "*CONTROL_TERMINATION", "0.01"])
 
 
 def run_cli(tmp_path, drterm: float):

@@ -58,6 +58,12 @@ class ProgressDisplay:
     def __init__(self, stream=None) -> None:
         self.stream = stream or sys.stderr
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.reset()
+
+    def reset(self) -> None:
+        """Start again for a new run (gravity-init's check run after its settle)."""
+        if getattr(self, "drawn", False):
+            self.close()
         self.started = time.monotonic()
         self.transient_started = None  # wall clock when dynamic relaxation ended
         self.last_draw = 0.0

@@ -216,7 +216,7 @@ def write_contact_forces(stage, result: RunResult) -> list[str]:
 _NODE_FIELD_CHARS = 20
 
 
-def fit_coordinate(v: float) -> float:
+def fit_long_field(v: float) -> float:
     """v itself when its shortest decimal form fits a long-format field, else v
     rounded to the most significant digits that fit (13 or more for any double)."""
     if len(repr(v)) <= _NODE_FIELD_CHARS:
@@ -228,7 +228,7 @@ def fit_coordinate(v: float) -> float:
     return v
 
 
-def nodesin_text(result: RunResult) -> str:
+def nodesin_text(result: RunResult, when: str | None = None) -> str:
     """*NODE cards with the final coordinates, laid out by the schema (rigkit.keyword_text).
 
     Coordinates whose exact decimal form does not fit the 20-column field
@@ -236,13 +236,13 @@ def nodesin_text(result: RunResult) -> str:
     from rigkit import keyword_text
 
     xyz = [[float(v) for v in row] for row in result.final_xyz]
-    fitted = [[fit_coordinate(v) for v in row] for row in xyz]
+    fitted = [[fit_long_field(v) for v in row] for row in xyz]
     rounded = sum(a != b for r0, r1 in zip(xyz, fitted) for a, b in zip(r0, r1))
     cards = [("node", {"nid": int(nid), "x": x, "y": y, "z": z, "tc": int(tc), "rc": int(rc)})
              for nid, (x, y, z), tc, rc in zip(result.final_node_id, fitted, result.final_tc, result.final_rc)]
     body = keyword_text("NODE", cards) if cards else "*NODE\n"
-    head = (f"$ nodesin.k from rigkit run of {result.deck or 'a deck'}: final coordinates at t = "
-            f"{result.time_reached:.6g} ({result.status}); replaces the deck's *NODE cards\n")
+    when = when or f"final coordinates at t = {result.time_reached:.6g} ({result.status})"
+    head = f"$ nodesin.k from rigkit run of {result.deck or 'a deck'}: {when}; replaces the deck's *NODE cards\n"
     if rounded:
         head += f"$ {rounded} coordinate(s) rounded to fit a 20-column field (13 or more significant digits)\n"
     return head + "*KEYWORD\n" + body + ("" if body.endswith("\n") else "\n") + "*END\n"

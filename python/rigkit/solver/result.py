@@ -102,6 +102,12 @@ class RunResult:
     out_dir: str = ""
     model_mass: float | None = None   # the mass the run moves (elements, point masses, inertias, rigid bodies), before mass scaling
     shooting_nodes_checked: bool = False  # the solver checked every cycle for shooting nodes
+    relaxation: dict = field(default_factory=dict)  # the settle's convergence checks: cycle, time, kinetic, ratio arrays
+    settle_ramped: bool = False       # body loads were ramped in while settling
+    settle_external_work: float = 0.0  # work the loads did while settling
+    peak_node_speed: float = 0.0      # fastest node of the transient (of the settle when only the settle ran)
+    settled: dict = field(default_factory=dict)  # capture_state: element states, field edits, airbags, not_kept
+    body_acceleration: tuple = (0.0, 0.0, 0.0)  # the body loads (gravity) at the end of the settle or run
 
     @classmethod
     def from_native(cls, d: dict, *, deck: str = "", options: dict | None = None) -> "RunResult":
@@ -137,7 +143,12 @@ class RunResult:
             final_rc=np.asarray(final.get("rc", zeros), dtype=np.int64),
             wall_seconds=float(d.get("wall_seconds", 0.0)), deck=deck, options=dict(options or {}),
             model_mass=float(d["model_mass"]) if "model_mass" in d else None,
-            shooting_nodes_checked=bool(d.get("shooting_nodes_checked", False)))
+            shooting_nodes_checked=bool(d.get("shooting_nodes_checked", False)),
+            relaxation={k: np.asarray(v) for k, v in d.get("relaxation", {}).items()},
+            settle_ramped=bool(d.get("settle_ramped", False)),
+            settle_external_work=float(d.get("settle_external_work", 0.0)),
+            peak_node_speed=float(d.get("peak_node_speed", 0.0)), settled=dict(d.get("settled", {})),
+            body_acceleration=tuple(float(a) for a in d.get("body_acceleration", (0.0, 0.0, 0.0))))
 
     @property
     def completed(self) -> bool:

@@ -77,7 +77,8 @@ def write_outputs(result: RunResult, out_dir: str | Path) -> list[str]:
 def run(deck_or_path, out_dir: str | Path | None = None, end_time: float | None = None, threads: int = 0,
         skip_contact: bool = False, settle: str = "deck", progress: Callable[[dict], object] | None = None, *,
         history_nodes=(), history_interval: float | None = None, damped_settle_fraction: float = 0.05,
-        criteria_file=None) -> RunResult:
+        criteria_file=None, settle_only: bool = False, settle_ramp: float = 0.0, capture_state: bool = False,
+        initial_velocities: bool = True) -> RunResult:
     """Run a deck (a rigkit.Deck or the path of its main file).
 
     end_time None: the deck's *CONTROL_TERMINATION. settle: 'deck' (its
@@ -85,7 +86,11 @@ def run(deck_or_path, out_dir: str | Path | None = None, end_time: float | None 
     the kinetic energy settles) or 'none'. progress(dict) is called every
     few hundred cycles with time, end_time, dt, cycle, energy_ratio,
     relaxing, relaxation_ratio; returning False stops the run, raising stops
-    it and the exception propagates. With out_dir, the energy history, node,
+    it and the exception propagates. For gravity initialisation:
+    settle_only stops when the settle ends; settle_ramp (> 0 a time, < 0
+    minus a number of cycles) ramps in body loads that have no relaxation
+    curve; capture_state returns what a restart deck needs (result.settled);
+    initial_velocities=False leaves the deck's initial velocities out. With out_dir, the energy history, node,
     accelerometer and rigid-wall histories, nodesin.k, run.json and run.txt
     are written there (all or nothing).
 
@@ -104,11 +109,14 @@ def run(deck_or_path, out_dir: str | Path | None = None, end_time: float | None 
     accelerometers = deck_accelerometers(deck)
     nodes = sorted(set(int(n) for n in history_nodes) | {n for a in accelerometers for n in a["nodes"]})
     options = {"end_time": end_time, "threads": threads, "skip_contact": bool(skip_contact), "settle": settle,
-               "history_nodes": nodes, "history_interval": history_interval}
+               "history_nodes": nodes, "history_interval": history_interval, "settle_only": bool(settle_only),
+               "settle_ramp": float(settle_ramp), "initial_velocities": bool(initial_velocities)}
     raw = native.run(deck, end_time=-1.0 if end_time is None else float(end_time), threads=int(threads),
                      skip_contact=bool(skip_contact), settle=settle, damped_settle_fraction=damped_settle_fraction,
                      history_interval=-1.0 if history_interval is None else float(history_interval),
-                     history_nodes=nodes, progress=progress)
+                     history_nodes=nodes, progress=progress, settle_only=bool(settle_only),
+                     settle_ramp=float(settle_ramp), capture_state=bool(capture_state),
+                     initial_velocities=bool(initial_velocities))
     result = RunResult.from_native(raw, deck=name, options=options)
     if not result.accelerometers:  # a solver that does not list them: the deck's own
         result.accelerometers = accelerometers

@@ -59,6 +59,9 @@ Airbags Airbags::build(const Deck& deck, const Model& model, const SetIndex& set
     const FileFrame& frame = rm.frames.at(r.ref().file);
     const double pressure_units = frame.mass / (frame.length * frame.time * frame.time);
     law.cn = r.real("cn", 0) * pressure_units;
+    law.cn_factor = pressure_units;
+    law.keyword = r.ref();
+    law.first_card = r.first_card();
     law.beta = r.is_blank("beta") ? 1.0 : r.real("beta", 1.0);
     try {
       if (const int64_t lcid = effective_id(deck, r, "lcid", "curve"); lcid != 0) {

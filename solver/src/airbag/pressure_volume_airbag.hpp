@@ -22,6 +22,7 @@
 
 #include "airbag/segment_surface.hpp"
 #include "model/loads.hpp"
+#include "rigkit/core/deck.hpp"
 
 namespace rigkit::solver {
 
@@ -30,6 +31,9 @@ struct PressureVolumeLaw {
   CurveRef pressure_curve;   // LCID, abscissa relative volume (curve == nullptr: none)
   CurveRef relaxation_cn;    // LCIDDR, abscissa time (curve == nullptr: none)
   double pressure_factor = 1;  // unit factor of LCID's ordinate into main-file pressure
+  double cn_factor = 1;        // unit factor of CN into main-file pressure (its file's)
+  KeywordRef keyword;          // the bag's record (restart decks edit its CN)
+  uint32_t first_card = 0;
   // Gauge pressure at relative volume vr in `phase` at time t.
   double pressure(Phase phase, double t, double vr) const;
 };
@@ -39,6 +43,7 @@ class PressureVolumeAirbag {
   PressureVolumeAirbag(int64_t id, SegmentSurface surface, PressureVolumeLaw law)
       : id_(id), surface_(std::move(surface)), law_(std::move(law)) {}
   int64_t id() const { return id_; }
+  const PressureVolumeLaw& law() const { return law_; }
   const SegmentSurface& surface() const { return surface_; }
   // Volume and pressure at coordinates x and time t; adds the pressure's
   // nodal forces to f. The first call fixes V0.

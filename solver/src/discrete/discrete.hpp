@@ -15,6 +15,7 @@
 // same ones), and without either it reports no time-step limit.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "rigkit/core/deck.hpp"
@@ -54,6 +55,20 @@ class DiscreteBlock : public ElementBlock {
   };
   // Every such end, with the masses given so far (use_nodal_masses, use_rigid_body_masses).
   virtual std::vector<MasslessEnd> massless_ends() const = 0;
+
+  // What a restart deck needs for element i to start with the force it has
+  // now: *ELEMENT_DISCRETE OFFSET set to its present deflection (the
+  // element's length then counts from the present shape). `lost` names
+  // the state an offset cannot carry (empty when it carries all): an S06
+  // unloading branch or hardening, an S07 Maxwell branch not yet relaxed.
+  struct Restart {
+    int64_t element_id = 0;
+    KeywordRef keyword;          // the *ELEMENT_DISCRETE record holding the element
+    uint32_t first_card = 0;
+    double offset = 0, force = 0;
+    std::string lost;
+  };
+  virtual std::vector<Restart> restart_state() const = 0;
 };
 
 // Throws DeckError for forms that are not run: VID orientations, _LCO

@@ -69,6 +69,8 @@ Section read_section(const Deck& deck, int64_t secid) {
 
 struct ElementCard {
   double scale = 1, offset = 0;
+  KeywordRef keyword;  // where the element's card is (restart decks edit its OFFSET)
+  uint32_t first_card = 0;
 };
 
 // S and OFFSET of the block's elements, by effective element ID.
@@ -83,6 +85,8 @@ tsl::robin_map<int64_t, ElementCard> read_element_cards(const Deck& deck, int64_
     ElementCard c;
     c.scale = rec.is_blank("s") ? 1.0 : rec.real("s");
     c.offset = rec.real("offset");
+    c.keyword = rec.ref();
+    c.first_card = rec.first_card();
     out[effective(deck, rec, "eid", "discrete")] = c;
   });
   return out;
@@ -99,6 +103,8 @@ int64_t part_material(const Deck& deck, int64_t part_id) {
 struct Element {
   double length0 = 0;  // initial length; 0 (coincident nodes): the relative motion in any direction counts
   double scale = 1, offset = 0;
+  KeywordRef keyword;  // the element's *ELEMENT_DISCRETE card
+  uint32_t first_card = 0;
   double deflection = 0, force = 0;
   std::array<double, 3> twist{};  // DRO = 1: integral of the relative angular velocity
   LawHistory history;
@@ -282,7 +288,45 @@ class SpringDamperBlock final : public DiscreteBlock {
     }
   }
 
+  std::vector<Restart> restart_state() const override {
+    std::vector<Restart> out;
+    out.reserve(elements_.size());
+    for (size_t i = 0; i < elements_.size(); ++i) {
+      const Element& e = elements_[i];
+      Restart r;
+      r.element_id = ids_[i];
+      r.keyword = e.keyword;
+      r.first_card = e.first_card;
+      r.offset = e.deflection;
+      r.force = e.force;
+      r.lost = lost_state(e, i);
+      out.push_back(std::move(r));
+    }
+    return out;
+  }
+
  private:
+  // What OFFSET cannot give back of element e's state (empty: nothing).
+  std::string lost_state(const Element& e, size_t i) const {
+    if (eroded_[i]) return "failed (FD passed): the restart deck has it whole again";
+    if (e.length0 == 0 && !section_.rotational && e.deflection != e.offset)
+      return "coincident nodes at the start: its deflection had no sign, an offset along the new axis does";
+    switch (law_.kind()) {
+      case DiscreteLaw::Kind::GeneralNonlinear:
+        if (e.history.on_branch || e.history.plastic != 0)
+          return "*MAT_SPRING_GENERAL_NONLINEAR unloading branch or hardening";
+        return {};
+      case DiscreteLaw::Kind::Maxwell:
+        // The restart starts with the relaxed force Ki d; h is what the
+        // Maxwell branch still adds.
+        if (std::abs(e.history.hereditary) > 1e-3 * std::max(std::abs(e.force), 1e-300))
+          return fmt::format("*MAT_SPRING_MAXWELL branch not relaxed ({:.3g} of the force of {:.6g})",
+                             e.history.hereditary / e.force, e.force);
+        return {};
+      default: return {};
+    }
+  }
+
   static void start(Element& e, const NodalState& s, uint32_t n1, uint32_t n2) {
     const V3 a = load3(s.x0, n1), b = load3(s.x0, n2);
     const double length = len3(sub(b, a));
@@ -333,6 +377,8 @@ std::unique_ptr<ElementBlock> make_discrete_block(const BlockInput& in, const De
     if (auto it = cards.find(in.element_id[i]); it != cards.end()) {
       e.scale = it->second.scale;
       e.offset = it->second.offset;
+      e.keyword = it->second.keyword;
+      e.first_card = it->second.first_card;
     }
     law.start(e.history);
   }

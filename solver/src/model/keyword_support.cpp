@@ -194,8 +194,8 @@ struct Checker {
       }
       if (base == "CONTROL_IMPLICIT_GENERAL" && r.integer("imflag", 0) != 0)
         refuse(r.where("imflag"), "implicit analysis (IMFLAG != 0) is not supported: the solver is explicit");
-      if (base == "CONTROL_DYNAMIC_RELAXATION" && r.integer("idrflg", 0) != 0 && r.integer("idrflg", 0) != 1)
-        refuse(r.where("idrflg"), "IDRFLG other than 0 or 1 is not supported");
+      if (const int64_t f = r.integer("idrflg", 0); base == "CONTROL_DYNAMIC_RELAXATION" && f != 0 && f != 1 && f != -999)
+        refuse(r.where("idrflg"), "IDRFLG other than 0, 1 or -999 is not supported");
       if (base == "CONTROL_TIMESTEP" && r.integer("lctm", 0) != 0)
         refuse(r.where("lctm"), "LCTM (time-step limit curve) is not supported");
       if (base == "CONTROL_TIMESTEP" && r.integer("isdo", 0) != 0)

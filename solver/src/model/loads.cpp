@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <fmt/format.h>
 
 #include "curve/curve_table.hpp"
@@ -96,30 +97,42 @@ Loads Loads::build(const Deck& deck, const Model& model, const SetIndex& sets, c
   return l;
 }
 
+// The acceleration body load b gives in `phase` at t; nullopt when it does not act then.
+std::optional<double> Loads::body_value(const Body& b, Phase phase, double t) const {
+  if (phase == Phase::Relaxation && b.relaxation.curve) return b.sf * b.relaxation.at(t);
+  if (b.transient.acts_in(phase)) return b.sf * b.transient.at(t);
+  if (phase == Phase::Relaxation && ramp_ > 0)  // brought in from 0 to its transient value at t = 0
+    return b.sf * b.transient.at(0) * std::min(1.0, t / ramp_);
+  return std::nullopt;
+}
+
 void Loads::body_acceleration(Phase phase, double t, double a[3]) const {
   a[0] = a[1] = a[2] = 0;
-  for (const Body& b : body_) {
-    const CurveRef& c = phase == Phase::Relaxation && b.relaxation.curve ? b.relaxation : b.transient;
-    if (c.acts_in(phase)) a[b.dir] += b.sf * c.at(t);
-  }
+  for (const Body& b : body_)
+    if (const auto v = body_value(b, phase, t)) a[b.dir] += *v;
 }
 
 bool Loads::any_in_relaxation() const {
   for (const Body& b : body_)
-    if (b.relaxation.curve || b.transient.acts_in(Phase::Relaxation)) return true;
+    if (body_value(b, Phase::Relaxation, 0).has_value()) return true;
   for (const NodeLoad& nl : node_)
     if (nl.curve.acts_in(Phase::Relaxation)) return true;
+  return false;
+}
+
+bool Loads::ramped_in_relaxation() const {
+  for (const Body& b : body_)
+    if (!b.relaxation.curve && !b.transient.acts_in(Phase::Relaxation) && ramp_ > 0) return true;
   return false;
 }
 
 void Loads::add(Phase phase, double t, const NodalArrays& nodes, double* f) const {
   const long long n = (long long)nodes.size();
   for (const Body& b : body_) {
-    const CurveRef& c = phase == Phase::Relaxation && b.relaxation.curve ? b.relaxation : b.transient;
-    if (!c.acts_in(phase)) continue;
+    const std::optional<double> value = body_value(b, phase, t);
     // A base acceleration: the inertial force points against it (gravity is
     // LOAD_BODY_Z with +g). The physical mass is loaded, not the mass DT2MS added.
-    const double acc = b.sf * c.at(t);
+    const double acc = value.value_or(0);
     if (acc == 0) continue;
     const uint8_t* rigid = rigid_slave_.empty() ? nullptr : rigid_slave_.data();
 #pragma omp parallel for schedule(static) if (size_t(n) >= kParallelNodes)

@@ -4,6 +4,7 @@
 // transient, 1 in dynamic relaxation, 2 in both; a body load's LCIDDR, when
 // given, replaces LCID during relaxation.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "model/model.hpp"
@@ -37,8 +38,15 @@ class Loads {
   // whether they act on node `row` (all nodes, or *LOAD_BODY_PARTS's).
   void body_acceleration(Phase phase, double t, double a[3]) const;
   bool body_load_on(uint32_t row) const { return row < body_nodes_.size() && body_nodes_[row]; }
-  // Whether some load acts during dynamic relaxation (SIDR 1 or 2, or LCIDDR).
+  // Whether some load acts during dynamic relaxation (SIDR 1 or 2, LCIDDR, or a ramp).
   bool any_in_relaxation() const;
+  // Body loads with no relaxation curve (SIDR 0, no LCIDDR) act during
+  // relaxation too, brought in linearly from 0 at t = 0 to their transient
+  // value at t = 0 over `duration`, then held (gravity-init's ramp for decks
+  // that settle under a transient-only gravity curve).
+  void ramp_in_relaxation(double duration) { ramp_ = duration; }
+  // Whether some body load is ramped that way.
+  bool ramped_in_relaxation() const;
 
  private:
   struct Body {
@@ -52,7 +60,9 @@ class Loads {
     CurveRef curve;
     double sf = 1;
   };
+  std::optional<double> body_value(const Body& b, Phase phase, double t) const;
   std::vector<Body> body_;
+  double ramp_ = 0;  // ramp_in_relaxation's duration; 0: no ramp
   std::vector<uint8_t> body_nodes_;  // 1 per node: body loads act on it (all, or *LOAD_BODY_PARTS)
   std::vector<uint8_t> rigid_slave_; // 1 per node of a rigid body (loaded through the body); empty: none
   std::vector<NodeLoad> node_;

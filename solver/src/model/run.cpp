@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -22,6 +23,7 @@
 #include "model/loads.hpp"
 #include "model/model.hpp"
 #include "model/recorder.hpp"
+#include "model/settled_state.hpp"
 #include "model/rigid_wall.hpp"
 #include "model/sets.hpp"
 #include "model/simulation.hpp"
@@ -170,7 +172,19 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     result.approximations.push_back(
         "*BOUNDARY_PRESCRIBED_MOTION DOF 9-11, VAD 2, with a BIRTH time: the turn starts from where the nodes are at "
         "BIRTH and reads its curve at t - BIRTH");
-  apply_initial_velocities(deck, model, sets, model.nodes);
+  if (opt.initial_velocities) apply_initial_velocities(deck, model, sets, model.nodes);
+  else if (!records_with_base(deck, "INITIAL_VELOCITY").empty() || !records_with_base(deck, "INITIAL_VELOCITY_GENERATION").empty())
+    result.approximations.push_back("the deck's initial velocities were left out (the run starts at rest)");
+  // A ramp given in cycles (settle_ramp < 0) gets its duration from the first
+  // step; until then it holds the loads at 0.
+  if (opt.settle_ramp != 0)
+    loads.ramp_in_relaxation(opt.settle_ramp > 0 ? opt.settle_ramp : std::numeric_limits<double>::infinity());
+  result.settle_ramped = loads.ramped_in_relaxation();
+  if (result.settle_ramped)
+    result.approximations.push_back(fmt::format(
+        "settling: body loads with no relaxation curve (SIDR 0, no LCIDDR) were ramped in linearly over {} and "
+        "held at their transient value at t = 0",
+        opt.settle_ramp > 0 ? fmt::format("{:.6g}", opt.settle_ramp) : fmt::format("{:g} cycles", -opt.settle_ramp)));
   const std::vector<double> initial_v = model.nodes.v, initial_omega = model.nodes.omega;
 
   Couplings couplings;
@@ -233,7 +247,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   if (contacts) couplings.participants.push_back(contacts.get());  // last: ties move the forces of the others too
 
   result.end_time = opt.end_time >= 0 ? opt.end_time : controls.end_time;
-  if (!(result.end_time > 0) && controls.end_cycle <= 0)
+  if (!opt.settle_only && !(result.end_time > 0) && controls.end_cycle <= 0)
     throw DeckError({error_at({}, "no end time: give *CONTROL_TERMINATION ENDTIM or RunOptions::end_time")});
   const double interval = opt.history_interval > 0 ? opt.history_interval
                           : controls.glstat_dt > 0 ? controls.glstat_dt
@@ -290,7 +304,9 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   };
 
   // Settling: dynamic relaxation as the deck defines it, or damping.
-  const bool deck_relaxation = opt.settle == Settle::AsDeck && (loads.any_in_relaxation() || controls.idrflg == 1);
+  // IDRFLG -999: no relaxation even where curves ask for it (restart decks).
+  const bool deck_relaxation = opt.settle == Settle::AsDeck && controls.idrflg != -999 &&
+                               (loads.any_in_relaxation() || controls.idrflg == 1);
   // Without stiffness there is nothing to settle: the Rayleigh estimate of
   // the lowest frequency stays 0, so does the damping, and the settle would
   // run to the cycle limit.
@@ -314,6 +330,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
           "Rayleigh quotient of the displacement",
           opt.damped_settle_fraction));
     double peak = 0, window = 0;
+    double ramp_time = std::max(0.0, opt.settle_ramp);
     const int64_t limit = 2'000'000;  // cycles: a relaxation that has not converged by then will not
     while (ok) {
       co.damping = damped ? 2 * opt.damped_settle_fraction * sim.frequency_estimate() : 0;
@@ -321,6 +338,10 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
         ok = false;
         fail("dynamic relaxation: " + sim.failure());
         break;
+      }
+      if (opt.settle_ramp < 0 && sim.cycles() == 1) {
+        ramp_time = -opt.settle_ramp * sim.last_step().dt;
+        loads.ramp_in_relaxation(ramp_time);
       }
       peak = std::max(peak, sim.distortional_kinetic());
       // The measure is the largest kinetic energy since the last check, not
@@ -330,7 +351,9 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       window = std::max(window, sim.distortional_kinetic());
       const double ratio = peak > 0 ? window / peak : 0;
       if (sim.cycles() % controls.nrcyck == 0) {
-        if (peak > 0 && ratio < controls.drtol) {
+        result.relaxation.push_back({sim.cycles(), sim.time(), window, ratio});
+        // Not before a ramp is complete: the loads are still changing.
+        if (peak > 0 && ratio < controls.drtol && sim.time() >= ramp_time) {
           result.relaxation_converged = true;
           break;
         }
@@ -346,6 +369,11 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     }
     result.relaxation_time = sim.time();
     result.relaxation_cycles = sim.cycles();
+    result.settle_external_work = sim.energies().external_work;
+    // What the restart deck starts under (a ramp's end, not where it stopped).
+    loads.body_acceleration(Phase::Transient, 0, result.body_acceleration);
+    if (opt.settle_only) result.peak_node_speed = sim.peak_node_speed();
+    if (opt.capture_state && opt.settle_only) result.settled = capture_settled_state(model, airbags, contacts != nullptr);
     if (!result.relaxation_converged && ok)
       result.approximations.push_back(fmt::format(
           "dynamic relaxation did not converge below DRTOL {} (stopped at pseudo-time {:.6g} after {} cycles)",
@@ -363,7 +391,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   recorder.watch(contacts.get());
   sim.on_state = [&](double t) { recorder.maybe_record(t, sim, walls); };
   const int64_t cycles_before = sim.cycles();
-  while (ok) {
+  while (ok && !opt.settle_only) {
     if (result.end_time > 0 && sim.time() >= result.end_time * (1 - 1e-12)) break;
     if (controls.end_cycle > 0 && sim.cycles() - cycles_before >= controls.end_cycle) break;
     CycleOptions co;
@@ -395,11 +423,15 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     }
   }
   recorder.maybe_record(sim.time(), sim, walls, true);
-  if (opt.progress) progress(false, 0, result.end_time);
+  if (opt.progress) progress(opt.settle_only, 0, result.end_time);
 
   result.time_reached = sim.time();
   result.cycles = sim.cycles() - cycles_before;
   result.smallest_dt = sim.smallest_dt();
+  if (!opt.settle_only) {
+    result.peak_node_speed = sim.peak_node_speed();
+    loads.body_acceleration(Phase::Transient, sim.time(), result.body_acceleration);
+  }
   result.shooting_nodes_checked = shooting_speed > 0 && sim.cycles() > 0;  // Simulation checks every cycle then
   for (const ModelPart& p : model.parts) {
     result.part_ids.push_back(p.id);
@@ -418,6 +450,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   }
   recorder.move_into(result);
   if (contacts) result.contacts = contacts->summaries();
+  if (opt.capture_state && !opt.settle_only) result.settled = capture_settled_state(model, airbags, contacts != nullptr);
   result.final_node_id = model.resolved.nodes.id;
   result.final_xyz = model.nodes.x;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -58,6 +58,7 @@ void Simulation::restart_clock() {
   largest_step_ = std::numeric_limits<double>::infinity();  // the searches check exactly once
   for (Participant* p : couplings_.participants) p->restart_clock();
   u_ref_.clear();
+  peak_speed_ = 0;
 }
 
 void Simulation::reset_external_work() { e_.external_work = 0; }
@@ -222,13 +223,18 @@ bool Simulation::cycle(const CycleOptions& o) {
     }
     e_.damping += damping_work;
   }
-  // Shooting nodes, on the velocities the nodes will actually move with.
-  if (shoot > 0) {
-#pragma omp parallel for reduction(max : shooting) schedule(static) if (n >= kParallelNodes)
+  // Shooting nodes, on the velocities the nodes will actually move with;
+  // the fastest node's speed for the at-rest checks.
+  {
+    double fastest = 0;
+#pragma omp parallel for reduction(max : shooting, fastest) schedule(static) if (n >= kParallelNodes)
     for (long long i = 0; i < nn; ++i) {
       const double* v = &na.v[3 * size_t(i)];
-      if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > shoot * shoot) shooting = std::max(shooting, i);
+      const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      fastest = std::max(fastest, v2);
+      if (shoot > 0 && v2 > shoot * shoot) shooting = std::max(shooting, i);
     }
+    peak_speed_ = std::max(peak_speed_, std::sqrt(fastest));
     if (shooting >= 0) {
       failure_ = fmt::format(
           "{} at time {:.6g}: shooting node, speed above 10 x the largest material wave speed ({:.6g})",

@@ -75,6 +75,8 @@ class Simulation {
   double frequency_estimate() const { return omega_estimate_; }
   const std::string& failure() const { return failure_; }
   double smallest_dt() const { return smallest_dt_; }
+  // The largest nodal speed any cycle has had since the phase began.
+  double peak_node_speed() const { return peak_speed_; }
   const TimeStep::Result& last_step() const { return step_; }
   // Mean velocity at t_n and acceleration a^n of the last cycle (histories).
   const std::vector<double>& mean_velocity() const { return v_mean_; }
@@ -99,6 +101,7 @@ class Simulation {
   TimeStep& time_step_;
   Couplings couplings_;
   double shooting_speed_;
+  double peak_speed_ = 0;
   std::vector<uint8_t> slave_, driven_, active_block_;  // rigid-body slaves; nodes a participant drives
   std::vector<int> node_part_;  // first part of each node, -1 none
   std::vector<double> fext_, fext_prev_, dx_prev_, fint_, v_old_, omega_old_, v_mean_, u_ref_;

@@ -48,6 +48,8 @@ class ShellBtBlock final : public ElementBlock {
   int stress_points() const override { return nip_; }
   double set_initial_stress(size_t i, int point, const double global_stress[6], double plastic_strain,
                             const double* x0) override;
+  bool point_state(size_t i, int point, const double* x, RestartPoint& out) const override;
+  int extra_history_values() const override { return std::max(0, history_size_ - 1); }
   size_t bytes() const override;
 
  private:
@@ -455,6 +457,20 @@ double ShellBtBlock::set_initial_stress(size_t i, int point, const double global
   const double normal = shell::stress_in_frame(f, global_stress, stress_.data() + p * kStress);
   if (history_size_ > 0) history_[p * size_t(history_size_)] = plastic_strain;
   return std::abs(normal);
+}
+
+// The stored stress is in the co-rotational frame of the current geometry.
+bool ShellBtBlock::point_state(size_t i, int point, const double* x, RestartPoint& out) const {
+  if (i >= size() || point < 0 || point >= nip_ || eroded_[i]) return false;
+  double xi[4][3];
+  gather(x, i, xi);
+  Frame f;
+  if (!shell::make_frame(xi, f)) return false;
+  const size_t p = i * size_t(nip_) + size_t(point);
+  shell::stress_to_global(f, stress_.data() + p * kStress, out.stress);
+  out.plastic_strain = history_size_ > 0 ? history_[p * size_t(history_size_)] : 0;
+  out.zeta = rule_.zeta[size_t(point)];
+  return true;
 }
 
 size_t ShellBtBlock::bytes() const {

@@ -94,4 +94,23 @@ inline double stress_in_frame(const Frame& f, const double global[6], double loc
   return dot3(f.e[2], me[2]);
 }
 
+// The inverse of stress_in_frame: the global Cauchy stress (Voigt xx yy zz
+// xy yz zx) of a plane-stress point whose frame stresses are `local` (xx yy
+// xy yz zx, s_33 = 0): sigma = sum_ab s_ab e_a (x) e_b.
+inline void stress_to_global(const Frame& f, const double local[5], double global[6]) {
+  const double s[3][3] = {{local[0], local[2], local[4]}, {local[2], local[1], local[3]}, {local[4], local[3], 0}};
+  double m[3][3] = {};
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      if (s[a][b] != 0)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) m[i][j] += s[a][b] * f.e[a][i] * f.e[b][j];
+  global[0] = m[0][0];
+  global[1] = m[1][1];
+  global[2] = m[2][2];
+  global[3] = m[0][1];
+  global[4] = m[1][2];
+  global[5] = m[2][0];
+}
+
 }  // namespace rigkit::solver::shell

@@ -79,6 +79,14 @@ double SolidBlockBase::set_initial_stress(size_t e, int point, const double glob
   return 0;
 }
 
+bool SolidBlockBase::point_state(size_t e, int point, const double* /*x*/, RestartPoint& out) const {
+  if (e >= size() || point < 0 || point >= points_) return false;
+  if (const auto& gone = eroded(); !gone.empty() && gone[e]) return false;
+  std::copy(stress(e, point), stress(e, point) + 6, out.stress);
+  out.plastic_strain = nh_ > 0 ? history_[(e * size_t(points_) + size_t(point)) * size_t(nh_)] : 0;
+  return true;
+}
+
 size_t SolidBlockBase::bytes() const {
   const size_t n = std::max<size_t>(size(), 1);
   return (ids_.size() * sizeof(int64_t) + conn_.size() * sizeof(uint32_t) + tetrahedron_.size() +

@@ -2,6 +2,7 @@
 // What the one-point and the selectively reduced hex blocks share: inputs,
 // per-point stress and history storage, lumped mass, time step and the
 // negative-volume stop.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ class SolidBlockBase : public ElementBlock, public TemperatureReceiver {
   int stress_points() const override { return points_; }
   double set_initial_stress(size_t e, int point, const double global_stress[6], double plastic_strain,
                             const double* x0) override;
+  bool point_state(size_t e, int point, const double* x, RestartPoint& out) const override;
+  int extra_history_values() const override { return std::max(0, nh_ - 1); }
 
   // Stress of integration point p of element e (Voigt, global axes).
   const double* stress(size_t e, int p = 0) const { return &stress_[(e * size_t(points_) + size_t(p)) * 6]; }

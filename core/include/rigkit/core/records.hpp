@@ -19,6 +19,7 @@ class Record {
   Record(const Deck& deck, KeywordRef kw, uint32_t first_card, uint32_t end_card);
 
   KeywordRef ref() const { return kw_; }
+  uint32_t first_card() const { return first_; }  // index into keyword().cards
   const Keyword& keyword() const { return deck_->keyword(kw_); }
   std::span<const Card> cards() const;
   const CardDef& definition(const Card& card) const { return keyword().layout->cards[card.def]; }

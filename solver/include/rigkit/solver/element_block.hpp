@@ -97,6 +97,22 @@ class ElementBlock {
                                     double /*plastic_strain*/, const double* /*x0*/) {
     throw std::logic_error(formulation() + " takes no initial stress");
   }
+  // The state of point `point` of element i that a restart file
+  // (*INITIAL_STRESS_* in dynain.k) carries: the Cauchy stress in global
+  // axes at the current coordinates x (Voigt xx yy zz xy yz zx), the
+  // effective plastic strain, and for shells the point's place through the
+  // thickness (zeta in [-1, 1]). False when the block keeps no such state
+  // or the element has eroded. The inverse of set_initial_stress.
+  struct RestartPoint {
+    double stress[6] = {0, 0, 0, 0, 0, 0};
+    double plastic_strain = 0, zeta = 0;
+  };
+  virtual bool point_state(size_t /*i*/, int /*point*/, const double* /*x*/, RestartPoint& /*out*/) const {
+    return false;
+  }
+  // History values per point beyond the effective plastic strain (back
+  // stresses, damage): a restart file from point_state does not carry them.
+  virtual int extra_history_values() const { return 0; }
   // Elements deleted by failure (1 = eroded); empty when the block never erodes.
   virtual const std::vector<uint8_t>& eroded() const { return no_erosion_; }
   // Bytes held per element (benchmarks report it).

@@ -38,6 +38,52 @@ struct RunOptions {
   std::vector<int64_t> history_nodes;  // node IDs (effective) to record, plus *DATABASE_HISTORY_NODE
   // Called every few hundred cycles and at the end; return false to stop.
   std::function<bool(const Progress&)> progress;
+  // Gravity initialisation (rigkit gravity-init):
+  bool settle_only = false;           // stop when the settle ends (no transient); the final state is the settled one
+  double settle_ramp = 0;             // > 0: body loads with no relaxation curve are ramped in over this time while settling
+  bool capture_state = false;         // fill RunResult::settled with what a restart deck needs
+  bool initial_velocities = true;     // false: the deck's *INITIAL_VELOCITY_* are left out (at-rest checks)
+};
+
+// One record field a restart deck changes: the record whose first card is
+// card `first_card` of keyword `keyword` of file `file` (indices into the
+// deck the run read), its field `field` set to `value` (in its file's units).
+struct FieldEdit {
+  uint32_t file = 0, keyword = 0, first_card = 0;
+  std::string field;
+  double value = 0;
+  std::string why;  // "discrete element 12: its settled deflection"
+};
+
+// The state of one element's integration points at the end of the run, as
+// *INITIAL_STRESS_SHELL / _SOLID carry it: Cauchy stresses in global axes
+// (6 per point, main-file units), effective plastic strains, and for shells
+// each point's zeta through the thickness.
+struct ElementState {
+  int64_t element_id = 0, part_id = 0;
+  bool shell = false;
+  std::vector<double> stress, plastic_strain, zeta;
+};
+
+struct AirbagState {
+  int64_t id = 0;
+  double pressure = 0, volume = 0, initial_volume = 0;
+};
+
+// What a deck needs to start where this run ended (gravity-init): element
+// states, the field edits that preload springs and airbags, and every piece
+// of state neither can carry, one sentence each.
+struct SettledState {
+  std::vector<ElementState> elements;
+  std::vector<FieldEdit> edits;
+  std::vector<AirbagState> airbags;
+  std::vector<std::string> not_kept;
+};
+
+// One dynamic-relaxation / damped-settle convergence check.
+struct RelaxationSample {
+  int64_t cycle = 0;
+  double time = 0, kinetic = 0, ratio = 0;  // kinetic: the measure's window maximum; ratio to its peak
 };
 
 // Energies at one output time (deck units). Per part: same order as
@@ -141,6 +187,12 @@ struct RunResult {
   // True when every cycle checked for shooting nodes (the check needs a
   // material wave speed, so decks of point masses and rigid bodies have none).
   bool shooting_nodes_checked = false;
+  std::vector<RelaxationSample> relaxation;  // every convergence check of the settle
+  bool settle_ramped = false;                // body loads were ramped in (RunOptions::settle_ramp)
+  SettledState settled;                      // RunOptions::capture_state
+  double settle_external_work = 0;           // work the loads did while settling
+  double body_acceleration[3] = {0, 0, 0};   // the body loads' base acceleration at the end of the run (settle_only: the transient's at t = 0)
+  double peak_node_speed = 0;                // fastest node of the transient (of the settle with settle_only)
 };
 
 // The keywords a run cannot honour: unknown to the solver, or known but not

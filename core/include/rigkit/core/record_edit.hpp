@@ -1,7 +1,9 @@
 #pragma once
 // Editing one record of a generic keyword by field name. New values are
 // collected first and written together, so that an item either follows a
-// transformation completely or keeps all its old values.
+// transformation completely or keeps all its old values. Only the cards
+// whose values change are re-formatted (in their own format); every other
+// byte of the file is written as it was read.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -11,7 +13,7 @@
 #include "rigkit/core/deck.hpp"
 #include "rigkit/core/records.hpp"
 
-namespace rigkit::morph::detail {
+namespace rigkit {
 
 class RecordEdit {
  public:
@@ -49,4 +51,21 @@ class RecordEdit {
   std::vector<Write> writes_;
 };
 
-}  // namespace rigkit::morph::detail
+}  // namespace rigkit
+
+namespace rigkit {
+
+// One field of the record whose first card is `first_card` of `keyword`.
+struct FieldWrite {
+  KeywordRef keyword;
+  uint32_t first_card = 0;
+  std::string field;
+  double value = 0;
+};
+
+// Writes each value into its record (RecordEdit per record). Returns one
+// sentence per write that could not be made (no such record, a field held
+// by a &parameter, no card for it); the others are made.
+std::vector<std::string> write_fields(Deck& deck, const std::vector<FieldWrite>& writes);
+
+}  // namespace rigkit

@@ -1,6 +1,10 @@
-#include "field_edit.hpp"
+#include "rigkit/core/record_edit.hpp"
 
-namespace rigkit::morph::detail {
+#include <fmt/format.h>
+
+#include <optional>
+
+namespace rigkit {
 
 namespace {
 // The card and field index of the first field called `name` in the record,
@@ -56,4 +60,30 @@ bool RecordEdit::commit(std::string& why) {
   return true;
 }
 
-}  // namespace rigkit::morph::detail
+std::vector<std::string> write_fields(Deck& deck, const std::vector<FieldWrite>& writes) {
+  std::vector<std::string> failures;
+  for (const FieldWrite& w : writes) {
+    const auto& files = deck.files();
+    if (w.keyword.file >= files.size() || w.keyword.keyword >= files[w.keyword.file].keywords.size()) {
+      failures.push_back(fmt::format("no keyword {} in file {}", w.keyword.keyword, w.keyword.file));
+      continue;
+    }
+    const Keyword& kw = deck.keyword(w.keyword);
+    std::optional<Record> found;
+    for (const Record& r : records_of(deck, w.keyword))
+      if (r.first_card() == w.first_card) found.emplace(r);
+    if (!found) {
+      failures.push_back(fmt::format("{}:{}: *{} has no record starting at card {}", files[w.keyword.file].name, kw.line,
+                                     kw.name, w.first_card));
+      continue;
+    }
+    RecordEdit edit(deck, *found);
+    edit.set(w.field, w.value);
+    std::string why;
+    if (!edit.commit(why))
+      failures.push_back(fmt::format("{}:{}: *{}: {}", files[w.keyword.file].name, found->line(), kw.name, why));
+  }
+  return failures;
+}
+
+}  // namespace rigkit

@@ -1,0 +1,63 @@
+"""rigkit gravity-init MAIN --out DIR: settle a deck under gravity and write
+the deck that starts from the settled state.
+
+    rigkit gravity-init model/00Main.k --out settled/ --method dr
+
+Writes into DIR (all or nothing): the include tree with each file's *NODE
+(and *CONTROL_DYNAMIC_RELAXATION) blocks behind a *END, spring OFFSETs and
+airbag CN set to their settled values; nodesin.k; dynain.k;
+<main>GravInit.k; and the settle report (settle.json, settle.txt,
+settle.png). It ends by running the GravInit deck under gravity alone and
+checking that it starts at rest.
+
+Exit codes: 0 settled and at rest by every check, 3 the settle did not
+converge or a check failed, 1 an error (unsupported keywords, a failed run).
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from rigkit.cli.run import EXIT_NOT_VERIFIED, ProgressDisplay
+
+
+def register(sub) -> None:
+    p = sub.add_parser("gravity-init", help="settle a deck under gravity and write the deck that starts at rest",
+                       description="Settle a deck under its own *LOAD_BODY_* with every contact, write dynain.k, "
+                                   "nodesin.k, the copied include tree and <main>GravInit.k, and check it starts at "
+                                   "rest.")
+    p.add_argument("main", help="main keyword file")
+    p.add_argument("--out", required=True, type=Path, help="output folder (written whole or not at all)")
+    p.add_argument("--method", choices=("dr", "damped"), default="dr",
+                   help="dynamic relaxation as the deck's *CONTROL_DYNAMIC_RELAXATION defines it (default), or "
+                        "damped settling")
+    p.add_argument("--threads", type=int, default=0, help="OpenMP threads (0: OpenMP's default)")
+    p.add_argument("--ramp-cycles", type=int, default=5000,
+                   help="cycles over which gravity without a relaxation curve is ramped in (default 5000)")
+    p.add_argument("--check-time", type=float,
+                   help="length of the at-rest check run in deck time units (default 50 ms)")
+    p.add_argument("--speed-limit", type=float,
+                   help="largest nodal speed at rest in deck units (default 5 mm/s)")
+    p.add_argument("--json", action="store_true", help="print settle.json instead of the text report")
+    p.add_argument("--no-progress", action="store_true", help="no progress display on stderr")
+    p.set_defaults(run=run)
+
+
+def run(args) -> int:
+    from rigkit.solver.gravity_init import gravity_init, report_dict, report_text
+
+    display = None if args.no_progress else ProgressDisplay()
+    try:
+        result = gravity_init(args.main, args.out, method=args.method, threads=args.threads,
+                              ramp_cycles=args.ramp_cycles, check_time=args.check_time,
+                              speed_limit=args.speed_limit, progress=display)
+    finally:
+        if display is not None:
+            display.close()
+    if args.json:
+        sys.stdout.write(json.dumps(report_dict(result), indent=2, default=float) + "\n")
+    else:
+        sys.stdout.write(report_text(result))
+        sys.stdout.write(f"Wrote {len(result.files)} file(s) in {args.out}\n")
+    return 0 if result.passed else EXIT_NOT_VERIFIED

@@ -1,0 +1,307 @@
+"""rigkit.solver.gravity_init: settle a deck under its own gravity and write
+the deck that starts from the settled state, as the seed report's Appendix A
+does by hand (nodesin.k, dynain.k, every include's *NODE blocks behind a
+*END, 00MainGravInit.k), then check that the new deck really starts at rest.
+
+    from rigkit.solver import gravity_init
+    result = gravity_init("model/00Main.k", "settled/", method="dr")
+
+Steps: (1) settle with every contact active: the deck's
+*CONTROL_DYNAMIC_RELAXATION (method "dr") or damped settling ("damped");
+body loads without a relaxation curve are ramped in over `ramp_cycles`;
+(2) write dynain.k, nodesin.k, the copied tree with spring offsets and
+airbag CN set to their settled values, and the GravInit main; (3) run the
+GravInit main under gravity for `check_time` with its initial velocities
+left out and judge: largest nodal speed, kinetic energy against the
+settling work, support loads (contact interfaces and rigid walls), drift.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from rigkit.solver import restart_files
+from rigkit.solver._files import Staging
+from rigkit.solver.outputs import nodesin_text
+from rigkit.solver.result import RunResult
+
+METHODS = ("dr", "damped")
+DEFAULT_RAMP_CYCLES = 5000
+DEFAULT_CHECK_TIME_S = 0.05     # 50 ms, the issue's at-rest check
+SPEED_LIMIT_MM_S = 5.0          # largest nodal speed at rest
+KINETIC_FRACTION = 1e-3         # of the settling work
+SUPPORT_LOAD_CHANGE = 0.01      # a support load may change by 1 %
+SUPPORT_LOAD_FLOOR = 1e-3       # supports carrying less than this fraction of the weight are not judged
+
+# Gravity's magnitude in the unit systems crash decks use, and what 1 mm/s
+# and 1 s are in each (ton-mm-s, kg-m-s, kg-mm-ms, lbf-s2/in-in-s).
+_UNIT_SYSTEMS = (
+    (9810.0, "mm, s", 1.0, 1.0),
+    (9.81, "m, s (or mm, ms)", 1e-3, 1.0),  # m/s and mm/ms are the same speed; time 1 or 1000: see _time_unit
+    (0.00981, "mm, ms", 1e-3, 1e3),
+    (386.09, "in, s", 1 / 25.4, 1.0),
+    (32.174, "ft, s", 1 / 304.8, 1.0),
+)
+
+
+@dataclass
+class Check:
+    name: str
+    passed: bool
+    measured: float
+    limit: float
+    detail: str = ""
+
+    def as_dict(self) -> dict:
+        return {"name": self.name, "passed": self.passed, "measured": self.measured, "limit": self.limit,
+                "detail": self.detail}
+
+
+@dataclass
+class GravityInitResult:
+    settle: RunResult
+    check: RunResult | None
+    checks: list[Check]
+    not_kept: list[str]
+    files: list[str]
+    out_dir: str
+    method: str
+    units: str
+    main_name: str
+    gravinit_name: str
+    supports: list[dict] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)  # why a check could not run
+    moved_blocks: dict = field(default_factory=dict)   # keyword -> blocks moved behind *END in the copied tree
+    speed_limit: float = 0.0
+    check_time: float = 0.0
+
+    @property
+    def converged(self) -> bool:
+        return self.settle.relaxation_converged
+
+    @property
+    def passed(self) -> bool:
+        return self.converged and bool(self.checks) and all(c.passed for c in self.checks) and not self.problems
+
+
+def unit_system(gravity: float) -> tuple[str, float, float] | None:
+    """(name, one mm/s in deck speed units, one second in deck time units) from |g|, or None."""
+    for g, name, mm_per_s, second in _UNIT_SYSTEMS:
+        if abs(gravity - g) <= 0.01 * g:
+            if g == 9.81:
+                return name, 1e-3, 1.0  # mm/ms = m/s: the speed is the same; the check time is taken as seconds
+            return name, mm_per_s, second
+    return None
+
+
+def _supports(result: RunResult) -> list[dict]:
+    """The load each contact interface and rigid wall carries at its last
+    sample (the magnitude of the force on its slave side)."""
+    out = []
+    for h in result.contact_forces:
+        if len(h["time"]):
+            f = np.array([h["fx"][-1], h["fy"][-1], h["fz"][-1]])
+            first = np.array([h["fx"][0], h["fy"][0], h["fz"][0]])
+            out.append({"kind": "contact", "id": int(h["id"]), "force": f.tolist(), "load": float(np.linalg.norm(f)),
+                        "first_load": float(np.linalg.norm(first))})
+    for w in result.rigid_walls:
+        if len(w["time"]):
+            out.append({"kind": "rigid wall", "id": int(w["id"]), "load": float(abs(w["normal_force"][-1])),
+                        "first_load": float(abs(w["normal_force"][0])), "force": [float(w["fx"][-1]),
+                                                                                   float(w["fy"][-1]),
+                                                                                   float(w["fz"][-1])]})
+    return out
+
+
+def at_rest_checks(settle: RunResult, check: RunResult, speed_limit: float, check_time: float) -> tuple[list[Check], list[dict]]:
+    """Step 8 of gravity-init: the GravInit deck run under gravity alone."""
+    checks = [Check("largest nodal speed", check.peak_node_speed <= speed_limit, check.peak_node_speed, speed_limit,
+                    "the fastest node of any cycle of the check run")]
+    work = abs(settle.settle_external_work)
+    peak_ke = float(np.max(check.energies.kinetic)) if len(check.energies) else math.inf
+    checks.append(Check("kinetic energy / settling work", work > 0 and peak_ke <= KINETIC_FRACTION * work,
+                        peak_ke / work if work > 0 else math.inf, KINETIC_FRACTION,
+                        f"peak kinetic energy {peak_ke:.6g} of the check run; the loads did {work:.6g} while settling"))
+    start = {int(n): xyz for n, xyz in zip(settle.final_node_id, settle.final_xyz)}
+    moved = 0.0
+    for n, xyz in zip(check.final_node_id, check.final_xyz):
+        if int(n) in start:
+            moved = max(moved, float(np.linalg.norm(xyz - start[int(n)])))
+    drift_limit = speed_limit * check_time
+    checks.append(Check("drift", moved <= drift_limit, moved, drift_limit,
+                        "largest nodal displacement over the check run; the limit is the speed limit over its length"))
+    weight = settle.total_mass * float(np.linalg.norm(settle.body_acceleration))
+    supports = _supports(check)
+    judged = [s for s in supports if s["first_load"] > SUPPORT_LOAD_FLOOR * weight]
+    for s in judged:
+        change = abs(s["load"] - s["first_load"]) / s["first_load"]
+        checks.append(Check(f"{s['kind']} {s['id']} load change", change <= SUPPORT_LOAD_CHANGE, change,
+                            SUPPORT_LOAD_CHANGE, f"{s['first_load']:.6g} at the start, {s['load']:.6g} at the end"))
+    return checks, supports
+
+
+def _rel(path: Path, root: Path) -> str:
+    return str(path.relative_to(root))
+
+
+def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cycles: int = DEFAULT_RAMP_CYCLES,
+                 check_time: float | None = None, speed_limit: float | None = None,
+                 progress: Callable[[dict], object] | None = None) -> GravityInitResult:
+    """Settle `main`, write the restart deck into out_dir (all or nothing) and
+    check it. check_time and speed_limit are in deck units (default 50 ms and
+    5 mm/s in the units the deck's gravity shows); a deck whose gravity is not
+    in a known unit system needs both. Raises DeckError for keywords the
+    solver cannot run, ValueError for a deck it cannot gravity-initialise.
+    progress(dict) is called as in rigkit.solver.run, for the settle and then
+    for the check run (its reset(), when it has one, between the two)."""
+    import rigkit
+    from rigkit.solver.running import run
+
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}, not {method!r}")
+    main = Path(main)
+    out_dir = Path(out_dir)
+    deck = rigkit.Deck.load(str(main))
+    names = restart_files.relative_names(deck, main.parent)
+    settle = run(deck, settle="deck" if method == "dr" else "damped", threads=threads, settle_only=True,
+                 settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress)
+    settle.deck = str(main)
+    if settle.status != "completed":
+        raise RuntimeError(f"the settle {settle.status}: {settle.stop_reason}")
+    if settle.relaxation_cycles == 0:
+        raise ValueError(f"{main}: nothing settled: the deck has no body load (*LOAD_BODY_*) and no deformable part")
+    gravity = float(np.linalg.norm(settle.body_acceleration))
+    units = unit_system(gravity)
+    if units is None and (check_time is None or speed_limit is None):
+        raise ValueError(f"{main}: gravity {gravity:.6g} is in no unit system gravity-init knows "
+                         "(ton-mm-s, kg-m-s, kg-mm-ms, in-s, ft-s): give check_time and speed_limit in deck units")
+    units_name = units[0] if units else "deck units as given"
+    if speed_limit is None:
+        speed_limit = SPEED_LIMIT_MM_S * units[1]
+    if check_time is None:
+        check_time = DEFAULT_CHECK_TIME_S * units[2]
+
+    settled = settle.settled
+    edited = deck.copy()
+    not_kept = list(settled.get("not_kept", ()))
+    not_kept += [f"not written: {why}" for why in edited.write_fields(list(settled.get("edits", ())))]
+    main_name = names[0]
+    gravinit = restart_files.gravinit_name(main_name)
+    with Staging(out_dir) as stage:
+        moved_total: dict[str, int] = {}
+        copied_main = b""
+        for index, name in enumerate(names):
+            data, moved = restart_files.disable_behind_end(edited.render(index))
+            for k, v in moved.items():
+                moved_total[k] = moved_total.get(k, 0) + v
+            stage.path(name).write_bytes(data)
+            if index == 0:
+                copied_main = data
+        stage.write_text("nodesin.k", nodesin_text(
+            settle, f"settled coordinates after {settle.relaxation_cycles} settle cycles "
+                    f"({'converged' if settle.relaxation_converged else 'NOT converged'})"))
+        stage.write_text("dynain.k", restart_files.dynain_text(settled, str(main), settle.relaxation_time))
+        stage.path(gravinit).write_bytes(restart_files.gravinit_main_text(copied_main))
+        check, checks, supports, problems = None, [], [], []
+        if hasattr(progress, "reset"):  # a display that times the run starts again for the check run
+            progress.reset()
+        try:
+            check = run(str(stage.dir / gravinit), end_time=check_time, threads=threads, settle="deck",
+                        initial_velocities=False, progress=progress)
+        except rigkit.DeckError as exc:
+            problems.append(f"the GravInit deck does not run: {exc}")
+        if check is not None:
+            if check.status != "completed":
+                problems.append(f"the check run {check.status}: {check.stop_reason}")
+            else:
+                checks, supports = at_rest_checks(settle, check, speed_limit, check_time)
+        result = GravityInitResult(settle, check, checks, not_kept, [], str(out_dir), method, units_name, main_name,
+                                   gravinit, supports, problems, moved_total, speed_limit, check_time)
+        _write_report(stage, result)
+        result.files = list(stage.files)
+    return result
+
+
+def report_dict(r: GravityInitResult) -> dict:
+    s = r.settle
+    weight = s.total_mass * float(np.linalg.norm(s.body_acceleration))
+    return {
+        "main": r.main_name, "gravinit": r.gravinit_name, "method": r.method, "units": r.units,
+        "passed": r.passed, "converged": r.converged,
+        "settle": {"cycles": s.relaxation_cycles, "pseudo_time": s.relaxation_time, "wall_seconds": s.wall_seconds,
+                   "ramped": s.settle_ramped, "external_work": s.settle_external_work,
+                   "body_acceleration": list(s.body_acceleration), "mass": s.total_mass, "weight": weight,
+                   "relaxation": {k: np.asarray(v).tolist() for k, v in s.relaxation.items()},
+                   "approximations": s.approximations},
+        "written": {"elements_with_stress": int(len(s.settled.get("element_id", ()))),
+                    "field_edits": [e["why"] for e in s.settled.get("edits", ())],
+                    "blocks_behind_end": r.moved_blocks},
+        "airbags": list(s.settled.get("airbags", ())),
+        "not_kept": r.not_kept,
+        "check": None if r.check is None else {
+            "end_time": r.check.end_time, "cycles": r.check.cycles, "wall_seconds": r.check.wall_seconds,
+            "speed_limit": r.speed_limit, "check_time": r.check_time,
+            "checks": [c.as_dict() for c in r.checks], "supports": r.supports,
+            "approximations": r.check.approximations},
+        "problems": r.problems,
+        "files": r.files,
+    }
+
+
+def report_text(r: GravityInitResult) -> str:
+    d = report_dict(r)
+    s = d["settle"]
+    verdict = "PASS: the GravInit deck starts at rest by every check below" if r.passed else \
+        "FAIL: " + ("the settle did not converge; " if not r.converged else "") + \
+        ("a check failed or could not run" if (r.problems or not all(c.passed for c in r.checks)) else "")
+    lines = [f"rigkit gravity-init {r.main_name} -> {r.gravinit_name}", verdict, "",
+             f"settle ({r.method}): {s['cycles']} cycles, pseudo-time {s['pseudo_time']:.6g}, "
+             f"{'converged' if r.converged else 'NOT converged'}, {s['wall_seconds']:.1f} s wall",
+             f"mass {s['mass']:.6g}, weight {s['weight']:.6g} (units: {r.units}); work of the loads {s['external_work']:.6g}"]
+    if r.check is not None:
+        lines += ["", f"at-rest check: the GravInit deck for {r.check.end_time:.6g} under gravity, initial velocities "
+                      f"left out ({r.check.cycles} cycles)"]
+        for c in r.checks:
+            lines.append(f"  [{'ok' if c.passed else 'FAIL'}] {c.name}: {c.measured:.4g} (limit {c.limit:.4g})  {c.detail}")
+    for p in r.problems:
+        lines.append(f"  [FAIL] {p}")
+    if r.supports:
+        lines += ["", "support loads at the end of the check run:"]
+        lines += [f"  {x['kind']} {x['id']}: {x['load']:.6g}" for x in r.supports]
+    lines += ["", "not carried into the GravInit deck:"] + [f"  - {n}" for n in r.not_kept or ["nothing"]]
+    lines += ["", "approximations of the settle:"] + [f"  - {a}" for a in s["approximations"]]
+    return "\n".join(lines) + "\n"
+
+
+def _write_report(stage, r: GravityInitResult) -> None:
+    stage.write_text("settle.txt", report_text(r))
+    _plot(stage, r)
+    r.files = list(stage.files) + ["settle.json"]
+    stage.write_text("settle.json", json.dumps(report_dict(r), indent=2, default=float))
+
+
+def _plot(stage, r: GravityInitResult) -> None:
+    """settle.png: the relaxation measure and its kinetic energy against cycles."""
+    rel = r.settle.relaxation
+    if not len(rel.get("cycle", ())):
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.semilogy(rel["cycle"], np.maximum(rel["ratio"], 1e-30), label="kinetic energy / its peak")
+    ax.set_xlabel("cycle")
+    ax.set_ylabel("relaxation measure")
+    ax.set_title(f"settle of {r.main_name} ({r.method})")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(stage.path("settle.png"), dpi=100)
+    plt.close(fig)

@@ -1,0 +1,106 @@
+#include "model/settled_state.hpp"
+
+#include <fmt/format.h>
+
+#include "airbag/airbags.hpp"
+#include "discrete/discrete.hpp"
+#include "model/model.hpp"
+
+namespace rigkit::solver {
+
+namespace {
+
+void capture_points(const Model& model, const ElementBlock& block, bool shell, SettledState& out) {
+  const int points = block.stress_points();
+  for (size_t i = 0; i < block.size(); ++i) {
+    ElementState e;
+    e.element_id = block.element_id(i);
+    e.part_id = block.part_id();
+    e.shell = shell;
+    bool complete = true;
+    for (int p = 0; p < points && complete; ++p) {
+      ElementBlock::RestartPoint s;
+      complete = block.point_state(i, p, model.nodes.x.data(), s);
+      e.stress.insert(e.stress.end(), s.stress, s.stress + 6);
+      e.plastic_strain.push_back(s.plastic_strain);
+      if (shell) e.zeta.push_back(s.zeta);
+    }
+    if (complete) out.elements.push_back(std::move(e));  // eroded elements have no state to give
+  }
+}
+
+void capture_springs(const DiscreteBlock& block, SettledState& out) {
+  size_t lost = 0;
+  std::string example;
+  for (const DiscreteBlock::Restart& r : block.restart_state()) {
+    out.edits.push_back({r.keyword.file, r.keyword.keyword, r.first_card, "offset", r.offset,
+                         fmt::format("discrete element {}: OFFSET = its settled deflection (force {:.6g})", r.element_id,
+                                     r.force)});
+    if (!r.lost.empty() && lost++ == 0) example = fmt::format("element {}: {}", r.element_id, r.lost);
+  }
+  if (lost > 0)
+    out.not_kept.push_back(fmt::format("part {}: {} discrete element(s) keep state an OFFSET cannot carry ({}{})",
+                                       block.part_id(), lost, example, lost > 1 ? ", and others" : ""));
+}
+
+void capture_airbags(const Airbags& airbags, SettledState& out) {
+  for (size_t b = 0; b < airbags.size(); ++b) {
+    const PressureVolumeAirbag& bag = airbags.bag(b);
+    const PressureVolumeLaw& law = bag.law();
+    out.airbags.push_back({bag.id(), bag.pressure(), bag.volume(), bag.initial_volume()});
+    if (law.pressure_curve.curve) {
+      out.not_kept.push_back(fmt::format(
+          "airbag {}: its pressure comes from the curve LCID of the relative volume, which counts from the deck's shape; "
+          "the restart deck counts it from the settled shape (settled pressure {:.6g} not carried)",
+          bag.id(), bag.pressure()));
+      continue;
+    }
+    // p = BETA CN V0 / V with V0 the volume the deck starts with: the settled
+    // pressure as CN, with the settled volume as V0, is the same law.
+    out.edits.push_back({law.keyword.file, law.keyword.keyword, law.first_card, "cn",
+                         bag.pressure() / law.beta / law.cn_factor,
+                         fmt::format("airbag {}: CN = its settled pressure / BETA (volume {:.6g}, {:.6g} at the start)",
+                                     bag.id(), bag.volume(), bag.initial_volume())});
+  }
+}
+
+}  // namespace
+
+SettledState capture_settled_state(const Model& model, const Airbags& airbags, bool has_contacts) {
+  SettledState out;
+  bool any_shell = false;
+  for (size_t b = 0; b < model.blocks.size(); ++b) {
+    const ElementBlock& block = *model.blocks[b];
+    const ModelPart& part = model.parts[size_t(model.block_part[b])];
+    if (part.rigid || block.size() == 0) continue;
+    if (const auto* springs = dynamic_cast<const DiscreteBlock*>(&block)) {
+      capture_springs(*springs, out);
+      continue;
+    }
+    const ResolvedPart* rp = model.resolved.part(part.id);
+    const ResolvedSection* section = rp ? model.resolved.section(rp->section_id) : nullptr;
+    const bool shell = section && section->kind == SectionKind::Shell;
+    if (block.stress_points() == 0) {
+      out.not_kept.push_back(fmt::format("part {} ({}): its settled stresses are not written (dynain.k carries shells "
+                                         "and solids); it starts unstressed",
+                                         part.id, block.formulation()));
+      continue;
+    }
+    any_shell |= shell;
+    capture_points(model, block, shell, out);
+    if (block.extra_history_values() > 0)
+      out.not_kept.push_back(fmt::format("part {}: {} history value(s) per point beyond the effective plastic strain "
+                                         "(NHISV 0 is written)",
+                                         part.id, block.extra_history_values()));
+  }
+  if (any_shell)
+    out.not_kept.push_back("shells: hourglass forces start from zero (*INITIAL_STRESS_SHELL has no hourglass state)");
+  capture_airbags(airbags, out);
+  if (has_contacts)
+    out.not_kept.push_back(
+        "contacts: the settled penetrations are not written; the restart deck meets them as initial penetrations "
+        "(treated by each interface's IGNORE)");
+  return out;
+}
+
+}  // namespace rigkit::solver

@@ -1,0 +1,223 @@
+"""rigkit gravity-init: settle, restart files, and the at-rest check.
+
+Decks are built here in SI units (kg, m, s) so that each result has a
+closed form:
+- a rigid 1 m cube of 1000 kg on four springs of 1e6 N/m sags
+  m g / (4 k) = 2.4525 mm;
+- a steel strip clamped at one end (L = 1 m, b = 0.2 m, t = 10 mm) sags at
+  its tip by q L^4 / (8 E I) = 5.5006 mm under its own weight
+  (Euler-Bernoulli; the shell with nu = 0.3 is a little stiffer across its
+  width, so the tolerance is 1 %).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rigkit
+import rigkit.solver
+import settle_decks
+from rigkit.solver import restart_files
+from rigkit.solver.gravity_init import gravity_init
+
+pytestmark = pytest.mark.skipif(not rigkit.solver.available(), reason="this build has no solver")
+
+G = settle_decks.GRAVITY
+SAG_BLOCK = settle_decks.BLOCK_SAG
+E, RHO, L, B, T = 2.1e11, 7850.0, 1.0, 0.2, 0.01
+SAG_TIP = RHO * G * T * B * L**4 / (8 * E * B * T**3 / 12)
+GRAVITY = "\n".join(settle_decks.gravity_cards(0)) + "\n"  # SIDR 0: gravity-init ramps it in
+
+
+def block_on_springs(dr: str = "*CONTROL_DYNAMIC_RELAXATION\n100, 1.0e-8, 0.995") -> str:
+    return settle_decks.block_on_springs(0, dr.split("\n") + ["*CONTROL_TERMINATION", "0.05"])
+
+
+def cantilever(nx: int = 10, ny: int = 2) -> str:
+    def nid(i, j):
+        return 1 + i + j * (nx + 1)
+    d = "*KEYWORD\n*NODE\n"
+    d += "".join(f"{nid(i, j)}, {L * i / nx}, {B * j / ny}, 0.0\n" for j in range(ny + 1) for i in range(nx + 1))
+    d += "*ELEMENT_SHELL\n"
+    d += "".join(f"{1 + i + j * nx}, 1, {nid(i, j)}, {nid(i + 1, j)}, {nid(i + 1, j + 1)}, {nid(i, j + 1)}\n"
+                 for j in range(ny) for i in range(nx))
+    d += f"*PART\nstrip\n1, 1, 1\n*SECTION_SHELL\n1, 2, 0.833, 3\n{T}, {T}, {T}, {T}\n"
+    d += f"*MAT_ELASTIC\n1, {RHO}, {E}, 0.3\n"
+    d += "*SET_NODE_LIST\n20\n" + ", ".join(str(nid(0, j)) for j in range(ny + 1)) + "\n"
+    d += "*BOUNDARY_SPC_SET\n20, 0, 1, 1, 1, 1, 1, 1\n"
+    return d + GRAVITY + "*CONTROL_DYNAMIC_RELAXATION\n250, 1.0e-6, 0.995\n*CONTROL_TERMINATION\n0.05\n*END\n"
+
+
+TIP = 11  # node at x = L, y = 0
+
+
+def z_of(result, node: int) -> float:
+    return float(result.final_xyz[list(result.final_node_id).index(node), 2])
+
+
+@pytest.fixture(scope="module")
+def block(tmp_path_factory):
+    root = tmp_path_factory.mktemp("block")
+    (root / "main.k").write_text(block_on_springs())
+    return gravity_init(root / "main.k", root / "out", check_time=0.2)
+
+
+@pytest.fixture(scope="module")
+def strip(tmp_path_factory):
+    root = tmp_path_factory.mktemp("strip")
+    (root / "strip.k").write_text(cantilever())
+    return gravity_init(root / "strip.k", root / "out")
+
+
+def test_block_settles_at_its_static_sag(block):
+    # m g / (4 k); tolerance 0.5 % (the issue's).
+    assert block.converged
+    sag = 0.5 - np.mean([z_of(block.settle, n) for n in (1, 2, 3, 4)])
+    assert sag == pytest.approx(SAG_BLOCK, rel=0.005)
+    assert block.settle.settle_ramped  # SIDR 0 gravity was ramped in, and the report says so
+    assert any("ramped in" in a for a in block.settle.approximations)
+
+
+def largest_swing(main: Path, settle, nodes, end_time: float) -> float:
+    """The largest z excursion of `nodes` from their settled place over a run of `main`, sampled every cycle."""
+    r = rigkit.solver.run(str(main), end_time=end_time, history_nodes=nodes, history_interval=1e-9)
+    return max(float(np.abs(r.nodes[n]["z"] - z_of(settle, n)).max()) for n in nodes)
+
+
+def test_block_gravinit_deck_stays_at_its_sag(block):
+    # 0.2 s of the GravInit deck moves less than 0.1 % of the sag (the issue's).
+    assert block.passed, [c.as_dict() for c in block.checks]
+    main = Path(block.out_dir) / block.gravinit_name
+    assert largest_swing(main, block.settle, [1, 2, 3, 4], 0.2) < 1e-3 * SAG_BLOCK
+    assert main.read_text().count(",,-0.0024525") == 4  # OFFSET = the settled deflection of each spring
+
+
+def test_block_with_unloaded_springs_falls(block, tmp_path):
+    # The same GravInit deck with the OFFSETs taken out (springs unloaded at
+    # the settled length, as a plain restart from nodesin.k leaves them):
+    # the block swings down by twice its sag, far past the 0.1 % above.
+    import re
+    import shutil
+
+    out = tmp_path / "unloaded"
+    shutil.copytree(Path(block.out_dir), out)
+    main = out / block.gravinit_name
+    main.write_text(re.sub(r",,-0\.0024525\d*", ",,0.0", main.read_text()))
+    assert largest_swing(main, block.settle, [1, 2, 3, 4], 0.2) > SAG_BLOCK
+
+
+def test_strip_sags_as_a_cantilever(strip):
+    assert strip.converged
+    assert -z_of(strip.settle, TIP) == pytest.approx(SAG_TIP, rel=0.01)
+
+
+def test_strip_gravinit_deck_starts_in_balance(strip):
+    # First cycles: internal forces balance gravity, so no node accelerates
+    # by more than 1 % of g (the issue's 1 %); over the 50-ms check the tip
+    # moves less than 1 % of its sag (the DR tolerance's residual swing).
+    assert strip.passed, [c.as_dict() for c in strip.checks] + strip.problems
+    main = Path(strip.out_dir) / strip.gravinit_name
+    nodes = [TIP, 6, 22, 33]
+    r = rigkit.solver.run(str(main), end_time=2e-4, history_nodes=nodes, history_interval=5e-5)
+    for n in nodes:
+        a = np.abs(r.nodes[n]["az"][1:]).max()
+        assert a < 0.01 * G, (n, a)
+    assert abs(z_of(strip.check, TIP) - z_of(strip.settle, TIP)) < 0.01 * SAG_TIP
+
+
+def test_strip_without_its_stresses_falls(strip, tmp_path):
+    # The same deck with an empty dynain.k: it starts unstressed and the tip
+    # drops by more than its sag within the 50 ms.
+    import shutil
+    out = tmp_path / "unstressed"
+    shutil.copytree(Path(strip.out_dir), out)
+    (out / "dynain.k").write_text("*KEYWORD\n*END\n")
+    r = rigkit.solver.run(str(out / strip.gravinit_name), end_time=0.05)
+    assert abs(z_of(r, TIP) - z_of(strip.settle, TIP)) > SAG_TIP
+
+
+def test_restart_matches_a_continued_settle(tmp_path):
+    # The original deck relaxed (same ramp) and run on for 10 ms, against
+    # the GravInit deck run 10 ms: same positions to 1e-6 of the model's
+    # size (the issue's), with dynain.k's 16-digit stresses.
+    (tmp_path / "strip.k").write_text(cantilever())
+    g = gravity_init(tmp_path / "strip.k", tmp_path / "out")
+    continued = rigkit.solver.run(str(tmp_path / "strip.k"), end_time=0.01, settle_ramp=-5000.0)
+    restarted = rigkit.solver.run(str(tmp_path / "out" / g.gravinit_name), end_time=0.01)
+    assert continued.cycles == restarted.cycles
+    a = dict(zip(continued.final_node_id.tolist(), continued.final_xyz))
+    worst = max(float(np.linalg.norm(xyz - a[n])) for n, xyz in zip(restarted.final_node_id.tolist(), restarted.final_xyz))
+    assert worst < 1e-6 * L
+
+
+def test_written_files(strip):
+    out = Path(strip.out_dir)
+    assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",
+            "settle.png"} <= set(strip.files)
+    copied = (out / "strip.k").read_text()
+    head, _, tail = copied.partition("*END\n")
+    assert "*NODE" not in head and "*CONTROL_DYNAMIC_RELAXATION" not in head
+    assert tail.startswith("*NODE")  # deleting the *END line re-enables the deck's own nodes
+    gravinit = (out / "stripGravInit.k").read_text()
+    assert "nodesin.k" in gravinit and "dynain.k" in gravinit and "-999" in gravinit
+    deck = rigkit.Deck.load(str(out / "stripGravInit.k"))
+    assert len(deck.nodes) == 33
+    stresses = [k for k in deck.keywords() if k.name == "INITIAL_STRESS_SHELL"]
+    assert sum(len([c for c in k.cards if "eid" in c]) for k in stresses) == 20
+
+
+def test_pydyna_reads_every_written_file(strip):
+    dyna = pytest.importorskip("ansys.dyna.core")
+    out = Path(strip.out_dir)
+    for name in ("strip.k", "nodesin.k", "dynain.k", "stripGravInit.k"):
+        deck = dyna.Deck()
+        deck.loads((out / name).read_text())
+        kinds = {(k.keyword, k.subkeyword) for k in deck.all_keywords if hasattr(k, "keyword")}
+        assert kinds, name
+        if name == "dynain.k":
+            (shells,) = [k for k in deck.all_keywords if getattr(k, "subkeyword", "") == "STRESS_SHELL"]
+            assert "-999" not in str(shells)
+
+
+def test_not_kept_is_reported(strip):
+    assert any("hourglass" in n for n in strip.not_kept)
+    text = (Path(strip.out_dir) / "settle.txt").read_text()
+    assert text.startswith("rigkit gravity-init strip.k -> stripGravInit.k\nPASS")
+    assert "not carried into the GravInit deck" in text
+
+
+def test_disable_behind_end_keeps_every_other_byte():
+    data = b"$ head\r\n*KEYWORD\r\n*NODE\r\n1, 0, 0, 0\r\n*PART\r\np\r\n1, 1, 1\r\n*NODE %\r\n2, 1, 0, 0\r\n*END\r\nafter\r\n"
+    out, moved = restart_files.disable_behind_end(data)
+    assert moved == {"NODE": 2}
+    assert out == (b"$ head\r\n*KEYWORD\r\n*PART\r\np\r\n1, 1, 1\r\n*END\r\n*NODE\r\n1, 0, 0, 0\r\n"
+                   b"*NODE %\r\n2, 1, 0, 0\r\nafter\r\n")
+    # A file with no *END gets one; a file with nothing to move is untouched.
+    assert restart_files.disable_behind_end(b"*NODE\n1,0,0,0")[0] == b"*END\n*NODE\n1,0,0,0\n"
+    assert restart_files.disable_behind_end(b"*PART\np\n")[0] == b"*PART\np\n"
+
+
+def test_gravinit_name():
+    assert restart_files.gravinit_name("00Main.k") == "00MainGravInit.k"
+    assert restart_files.gravinit_name("sub/run.key") == "sub/runGravInit.key"
+
+
+def test_cli_exit_code_and_json(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    (tmp_path / "main.k").write_text(block_on_springs())
+    p = subprocess.run([sys.executable, "-m", "rigkit.cli", "gravity-init", str(tmp_path / "main.k"), "--out",
+                        str(tmp_path / "out"), "--json", "--no-progress"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    report = json.loads(p.stdout)
+    assert report["passed"] and report["converged"]
+    # A settle that cannot converge in its cycles exits 3 and says so.
+    (tmp_path / "stiff.k").write_text(block_on_springs("*CONTROL_DYNAMIC_RELAXATION\n100, 1.0e-30, 0.995, 1.0"))
+    p = subprocess.run([sys.executable, "-m", "rigkit.cli", "gravity-init", str(tmp_path / "stiff.k"), "--out",
+                        str(tmp_path / "out2"), "--no-progress"], capture_output=True, text=True)
+    assert p.returncode == 3, p.stdout + p.stderr
+    assert "NOT converged" in p.stdout
