@@ -152,6 +152,50 @@ def test_restart_matches_a_continued_settle(tmp_path):
     assert worst < 1e-6 * L
 
 
+def piston(p0: float, side: float = 1.0, mass: float = 1000.0) -> str:
+    """A gas spring: a unit-cube airbag (one quad per face), bottom fixed, top
+    carrying `mass` and free in z only. p = CN V0 / V, so the top settles
+    where CN side^3 / z = m g."""
+    d = "*KEYWORD\n*NODE\n"
+    corners = [(0, 0), (side, 0), (side, side), (0, side)]
+    d += "".join(f"{i + 1 + 4 * k}, {x}, {y}, {z}\n" for k, z in enumerate((0.0, side)) for i, (x, y) in enumerate(corners))
+    d += "*ELEMENT_MASS\n" + "".join(f"{n}, {n}, {mass / 4}\n" for n in range(1, 9))
+    d += "*SET_NODE_LIST\n1\n1, 2, 3, 4\n*SET_NODE_LIST\n2\n5, 6, 7, 8\n"
+    d += "*BOUNDARY_SPC_SET\n1, 0, 1, 1, 1\n*BOUNDARY_SPC_SET\n2, 0, 1, 1, 0\n"
+    d += "*SET_SEGMENT\n3\n1, 4, 3, 2\n5, 6, 7, 8\n1, 2, 6, 5\n4, 8, 7, 3\n1, 5, 8, 4\n2, 3, 7, 6\n"
+    d += f"*AIRBAG_SIMPLE_PRESSURE_VOLUME_ID\n11, piston\n3, 0\n{p0}, 1.0\n"
+    return d + GRAVITY + ("*CONTROL_DYNAMIC_RELAXATION\n100, 1.0e-8, 0.995\n*CONTROL_TIMESTEP\n1.0e-4, 0.9\n"
+                          "*CONTROL_TERMINATION\n0.05\n*END\n")
+
+
+def test_airbag_starts_at_its_settled_pressure(tmp_path):
+    # CN = 0.8 m g / side^2: the piston settles at z = 0.8 side (statics,
+    # tolerance 0.5 %), the GravInit deck's CN is the settled pressure m g /
+    # side^2, and the piston stays there for 0.5 s; with the deck's own CN
+    # (now read against the settled volume) it drops by more than 5 % of its
+    # height in that time (towards z = 0.64, a quarter of its period).
+    import re
+    import shutil
+
+    p0 = 0.8 * 1000.0 * G
+    (tmp_path / "piston.k").write_text(piston(p0))
+    g = gravity_init(tmp_path / "piston.k", tmp_path / "out")
+    assert g.converged
+    assert z_of(g.settle, 5) == pytest.approx(0.8, rel=0.005)
+    (bag,) = g.settle.settled["airbags"]
+    assert bag["pressure"] == pytest.approx(1000.0 * G, rel=0.005)
+    main = tmp_path / "out" / g.gravinit_name
+    assert g.passed, [c.as_dict() for c in g.checks] + g.problems
+    assert largest_swing(main, g.settle, [5], 0.5) < 1e-3 * 0.2
+    out = tmp_path / "original_cn"
+    shutil.copytree(tmp_path / "out", out)
+    text = (out / g.gravinit_name).read_text()
+    cn = re.search(r"AIRBAG_SIMPLE_PRESSURE_VOLUME_ID\n11, piston\n3, 0\n([^,]+),", text)
+    assert cn and float(cn.group(1)) == pytest.approx(1000.0 * G, rel=0.005)
+    (out / g.gravinit_name).write_text(text.replace(cn.group(0), cn.group(0).replace(cn.group(1), f"{p0}")))
+    assert largest_swing(out / g.gravinit_name, g.settle, [5], 0.5) > 0.05 * 0.8
+
+
 def test_written_files(strip):
     out = Path(strip.out_dir)
     assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",
