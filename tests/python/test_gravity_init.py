@@ -80,6 +80,23 @@ def test_block_settles_at_its_static_sag(block):
     assert any("ramped in" in a for a in block.settle.approximations)
 
 
+def test_the_settle_starts_at_rest_and_the_gravinit_deck_keeps_the_initial_velocities(tmp_path):
+    # A block thrown down at 10 m/s under sudden gravity (a one-cycle ramp).
+    # Settled with that speed, the relaxation's peak would be the throw's
+    # 50 kJ, and DRTOL 1e-6 would pass at 0.05 J: a swing of 6 % of the sag
+    # (0.5 k_total a^2 = 0.05 J). Settled at rest the peak is the swing's
+    # 12 J and the block ends within 0.5 % of the sag; the GravInit deck
+    # still has the throw.
+    throw = ["*SET_NODE_LIST", "30", "1, 2, 3, 4, 5, 6, 7, 8", "*INITIAL_VELOCITY", "30", "0.0, 0.0, -10.0"]
+    (tmp_path / "main.k").write_text(block_on_springs("\n".join(
+        ["*CONTROL_DYNAMIC_RELAXATION", "100, 1.0e-6, 0.995"] + throw)))
+    g = gravity_init(tmp_path / "main.k", tmp_path / "out", ramp_cycles=1)
+    assert g.converged
+    sag = 0.5 - np.mean([z_of(g.settle, n) for n in (1, 2, 3, 4)])
+    assert sag == pytest.approx(SAG_BLOCK, rel=0.005)
+    assert "*INITIAL_VELOCITY" in (tmp_path / "out" / g.gravinit_name).read_text()
+
+
 def largest_swing(main: Path, settle, nodes, end_time: float) -> float:
     """The largest z excursion of `nodes` from their settled place over a run of `main`, sampled every cycle."""
     r = rigkit.solver.run(str(main), end_time=end_time, history_nodes=nodes, history_interval=1e-9)

@@ -168,8 +168,12 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
     out_dir = Path(out_dir)
     deck = rigkit.Deck.load(str(main))
     names = restart_files.relative_names(deck, main.parent)
+    # The settle starts at rest: the deck's initial velocities (driving
+    # speed, wheel spin) would be the relaxation's peak kinetic energy, and
+    # its convergence measure would pass as soon as they were damped out.
+    # They stay in the GravInit deck.
     settle = run(deck, settle="deck" if method == "dr" else "damped", threads=threads, settle_only=True,
-                 settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress)
+                 settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress, initial_velocities=False)
     settle.deck = str(main)
     if settle.status != "completed":
         raise RuntimeError(f"the settle {settle.status}: {settle.stop_reason}")
