@@ -183,23 +183,25 @@ py::dict final_state(const Deck& deck, const solver::RunResult& r) {
 // into arrays (points[i] rows of stress/plastic_strain/zeta per element, in
 // order), the field edits and airbag states as dicts.
 py::dict settled_dict(const solver::SettledState& s) {
-  std::vector<int64_t> ids, parts, points;
-  std::vector<uint8_t> shell;
+  std::vector<int64_t> ids, parts, points, rule;
+  std::vector<uint8_t> kind;
   std::vector<double> stress, eps, zeta;
   for (const solver::ElementState& e : s.elements) {
     ids.push_back(e.element_id);
     parts.push_back(e.part_id);
-    shell.push_back(e.shell ? 1 : 0);
+    kind.push_back(uint8_t(e.kind));
+    rule.push_back(e.rule);
     points.push_back(int64_t(e.plastic_strain.size()));
     stress.insert(stress.end(), e.stress.begin(), e.stress.end());
     eps.insert(eps.end(), e.plastic_strain.begin(), e.plastic_strain.end());
-    if (e.shell) zeta.insert(zeta.end(), e.zeta.begin(), e.zeta.end());
+    if (e.kind == solver::ElementState::Kind::Shell) zeta.insert(zeta.end(), e.zeta.begin(), e.zeta.end());
     else zeta.insert(zeta.end(), e.plastic_strain.size(), 0.0);
   }
   py::dict d;
   d["element_id"] = to_numpy(ids);
   d["part_id"] = to_numpy(parts);
-  d["shell"] = to_numpy(shell);
+  d["kind"] = to_numpy(kind);  // 0 shell, 1 solid, 2 beam (ElementState::Kind)
+  d["rule"] = to_numpy(rule);
   d["points"] = to_numpy(points);
   py::array_t<double> st({static_cast<py::ssize_t>(eps.size()), py::ssize_t(6)});
   std::copy(stress.begin(), stress.end(), st.mutable_data());

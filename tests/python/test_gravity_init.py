@@ -213,6 +213,37 @@ def test_airbag_starts_at_its_settled_pressure(tmp_path):
     assert largest_swing(out / g.gravinit_name, g.settle, [5], 0.5) > 0.05 * 0.8
 
 
+def beam_cantilever(tube: bool, n: int = 10) -> str:
+    """Ten Hughes-Liu beams (2 x 2 Gauss, or rigkit's tube points), clamped at node 1."""
+    d = "*KEYWORD\n*NODE\n" + "".join(f"{i + 1}, {L * i / n}, 0.0, 0.0\n" for i in range(n + 1))
+    d += "*ELEMENT_BEAM\n" + "".join(f"{i + 1}, 1, {i + 1}, {i + 2}\n" for i in range(n))
+    d += "*PART\nbar\n1, 1, 1\n*SECTION_BEAM\n"
+    d += "1, 1, 0.833, 2, 1\n0.06, 0.06, 0.04, 0.04\n" if tube else "1, 1, 0.833, 2, 0\n0.05, 0.05, 0.05, 0.05\n"
+    d += f"*MAT_ELASTIC\n1, {RHO}, {E}, 0.3\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n"
+    return d + GRAVITY + "*CONTROL_DYNAMIC_RELAXATION\n250, 1.0e-6, 0.995\n*CONTROL_TERMINATION\n0.05\n*END\n"
+
+
+@pytest.mark.parametrize("tube", [False, True], ids=["rectangle", "tube"])
+def test_beams_restart_with_their_section_stresses(tmp_path, tube):
+    # Tip sag q L^4 / (8 E I) within 1 % (Euler-Bernoulli; the 2 x 2 Gauss
+    # rule integrates the linear bending stress exactly); the GravInit deck
+    # passes the at-rest checks and agrees with the continued settle to
+    # 1e-6 of the length over 10 ms (the issue's restart tolerance).
+    import math
+
+    area = math.pi / 4 * (0.06**2 - 0.04**2) if tube else 0.05**2
+    inertia = math.pi / 64 * (0.06**4 - 0.04**4) if tube else 0.05**4 / 12
+    (tmp_path / "bar.k").write_text(beam_cantilever(tube))
+    g = gravity_init(tmp_path / "bar.k", tmp_path / "out")
+    assert g.passed, [c.as_dict() for c in g.checks] + g.problems
+    assert -z_of(g.settle, 11) == pytest.approx(RHO * area * G * L**4 / (8 * E * inertia), rel=0.01)
+    assert "*INITIAL_STRESS_BEAM" in (tmp_path / "out" / "dynain.k").read_text()
+    assert any("tubular" in n for n in g.not_kept) == tube
+    continued = rigkit.solver.run(str(tmp_path / "bar.k"), end_time=0.01, settle_ramp=-5000.0)
+    restarted = rigkit.solver.run(str(tmp_path / "out" / g.gravinit_name), end_time=0.01)
+    assert np.abs(continued.final_xyz - restarted.final_xyz).max() < 1e-6 * L
+
+
 def test_written_files(strip):
     out = Path(strip.out_dir)
     assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",

@@ -1,5 +1,5 @@
 """The files a gravity-initialised deck starts from, as the seed report's
-Appendix A lays them out: dynain.k (*INITIAL_STRESS_SHELL / _SOLID), the
+Appendix A lays them out: dynain.k (*INITIAL_STRESS_SHELL / _SOLID / _BEAM), the
 include tree copied with each file's *NODE blocks moved behind a *END (the
 coordinates come from nodesin.k instead), and the GravInit main that
 includes both and runs no relaxation phase.
@@ -20,7 +20,12 @@ from rigkit.solver.outputs import fit_long_field
 # replace the nodes, and the relaxation already happened.
 DISABLED_KEYWORDS = ("NODE", "CONTROL_DYNAMIC_RELAXATION")
 
-_STRESS_FIELDS = ("sigxx", "sigyy", "sigzz", "sigxy", "sigyz", "sigzx")
+# Element kinds as the solver numbers them (ElementState::Kind), and each
+# keyword's six stress fields in Voigt order xx yy zz xy yz zx.
+_STRESS_KEYWORDS = {0: "INITIAL_STRESS_SHELL", 1: "INITIAL_STRESS_SOLID", 2: "INITIAL_STRESS_BEAM"}
+_VOIGT = ("sigxx", "sigyy", "sigzz", "sigxy", "sigyz", "sigzx")
+_STRESS_FIELDS = {"INITIAL_STRESS_SHELL": _VOIGT, "INITIAL_STRESS_SOLID": _VOIGT,
+                  "INITIAL_STRESS_BEAM": ("sig11", "sig22", "sig33", "sig12", "sig23", "sig31")}
 
 
 def _keyword_name(line: bytes) -> str:
@@ -119,39 +124,43 @@ def relative_names(deck, main_dir) -> list[str]:
 
 
 def dynain_text(settled: dict, deck_name: str, time: float) -> str:
-    """*INITIAL_STRESS_SHELL and *INITIAL_STRESS_SOLID for every element the
-    run gave a state, laid out by the schema (rigkit.keyword_text: long
+    """*INITIAL_STRESS_SHELL, _SOLID and _BEAM for every element the run gave
+    a state, laid out by the schema (rigkit.keyword_text: long
     format where a value needs it; values rounded to the 13 or more digits a
     20-column field holds)."""
     from rigkit import keyword_text
 
     ids = np.asarray(settled.get("element_id", ()), dtype=np.int64)
     points = np.asarray(settled.get("points", ()), dtype=np.int64)
-    shell = np.asarray(settled.get("shell", ()), dtype=bool)
+    kind = np.asarray(settled.get("kind", ()), dtype=np.int64)
+    rule = np.asarray(settled.get("rule", np.zeros(ids.size)), dtype=np.int64)
     stress = np.asarray(settled.get("stress", np.zeros((0, 6))), dtype=float).reshape(-1, 6)
     eps = np.asarray(settled.get("plastic_strain", ()), dtype=float)
     zeta = np.asarray(settled.get("zeta", ()), dtype=float)
     starts = np.concatenate([[0], np.cumsum(points)]).astype(np.int64)
-    shells, solids = [], []
+    cards: dict[str, list] = {name: [] for name in _STRESS_KEYWORDS.values()}
     for k, eid in enumerate(ids):
         rows = range(int(starts[k]), int(starts[k + 1]))
-        n = len(rows)
-        if shell[k]:
-            shells.append(("element", {"eid": int(eid), "nplane": 1, "nthick": n}))
-            for r in rows:
-                card = {"t": fit_long_field(float(zeta[r])), "eps": fit_long_field(float(eps[r]))}
-                card.update({f: fit_long_field(float(stress[r, j])) for j, f in enumerate(_STRESS_FIELDS)})
-                shells.append(("stress", card))
-        else:
-            solids.append(("element", {"eid": int(eid), "nint": n}))
-            for r in rows:
-                card = {f: fit_long_field(float(stress[r, j])) for j, f in enumerate(_STRESS_FIELDS)}
-                card["eps"] = fit_long_field(float(eps[r]))
-                solids.append(("stress", card))
+        name = _STRESS_KEYWORDS[int(kind[k])]
+        out = cards[name]
+        if name == "INITIAL_STRESS_SHELL":
+            out.append(("element", {"eid": int(eid), "nplane": 1, "nthick": len(rows)}))
+        elif name == "INITIAL_STRESS_SOLID":
+            out.append(("element", {"eid": int(eid), "nint": len(rows)}))
+        else:  # global axes (LOCAL 0); trusses have no section rule
+            header = {"eid": int(eid), "npts": len(rows), "local": 0}
+            if rule[k] > 0:
+                header["rule"] = int(rule[k])
+            out.append(("element", header))
+        for r in rows:
+            values = dict(zip(_STRESS_FIELDS[name], (fit_long_field(float(v)) for v in stress[r])))
+            values["eps"] = fit_long_field(float(eps[r]))
+            if name == "INITIAL_STRESS_SHELL":
+                values["t"] = fit_long_field(float(zeta[r]))
+            out.append(("stress", values))
     head = (f"$ dynain.k from rigkit gravity-init of {deck_name}: integration-point stresses (global axes) and "
             f"effective plastic strains at the end of the settle (pseudo-time {time:.6g})\n")
-    body = "".join(keyword_text(name, cards) for name, cards in
-                   (("INITIAL_STRESS_SHELL", shells), ("INITIAL_STRESS_SOLID", solids)) if cards)
+    body = "".join(keyword_text(name, c) for name, c in cards.items() if c)
     return head + "*KEYWORD\n" + body + "*END\n"
 
 

@@ -106,6 +106,24 @@ CorotatedState BeamBlockBase::advance(const NodalState& s, double dt, size_t e) 
   return corotate(x1, x2, R1, R2, initial_frame_of(s.x0, e));
 }
 
+CorotatedState BeamBlockBase::current_state(const NodalState& s, size_t e) const {
+  Eigen::Map<const Mat3> R1(&rotations_[18 * e]), R2(&rotations_[18 * e + 9]);
+  const uint32_t a = conn_[2 * e], b = conn_[2 * e + 1];
+  return corotate(point(s.x, a), point(s.x, b), R1, R2, initial_frame_of(s.x0, e));
+}
+
+void BeamBlockBase::global_point_stress(const Mat3& frame, double axial, double shear_s, double shear_t, double out[6]) {
+  const Vec3 r = frame.col(0), s = frame.col(1), t = frame.col(2);
+  const Mat3 m = axial * r * r.transpose() + shear_s * (r * s.transpose() + s * r.transpose()) +
+                 shear_t * (r * t.transpose() + t * r.transpose());
+  out[0] = m(0, 0);
+  out[1] = m(1, 1);
+  out[2] = m(2, 2);
+  out[3] = m(0, 1);
+  out[4] = m(1, 2);
+  out[5] = m(2, 0);
+}
+
 void BeamBlockBase::initial_axes(const double* x0, size_t i, double axes[9]) const {
   Eigen::Map<Mat3> out(axes);  // column-major: r, s, t
   out = initial_frame_of(x0, i);

@@ -47,11 +47,19 @@ class BeamBlockBase : public ElementBlock, public TemperatureReceiver, public In
   size_t bytes() const override;
 
   void initial_axes(const double* x0, size_t i, double axes[9]) const override;
+  int section_rule() const override { return section_rule_; }
+  bool tubular_section() const override { return tubular_; }
   double set_initial_point(size_t i, int point, const PointState& state) override;
   void set_initial_resultants(size_t i, double axial_force, double torque) override;
 
  protected:
   BeamBlockBase(const BlockInput& in, const SectionProperties& p, bool bending_time_step);
+  // Element e's co-rotated state at s.x with the rotations it has (no
+  // advance): what a restart file reads the state in.
+  CorotatedState current_state(const NodalState& s, size_t e) const;
+  // The state of a point whose axial and transverse shear stresses in the
+  // current frame are given, as a global tensor (restart files).
+  static void global_point_stress(const Mat3& frame, double axial, double shear_s, double shear_t, double out[6]);
   // Advance element e's nodal rotations by omega dt and measure its
   // co-rotated deformation; throws std::runtime_error naming element and
   // part for a beam of zero length.
@@ -68,6 +76,8 @@ class BeamBlockBase : public ElementBlock, public TemperatureReceiver, public In
   double density_ = 0, youngs_ = 0, shear_modulus_ = 0, wave_speed_ = 0;
   bool bending_time_step_ = false;
   std::vector<double> rotations_;  // 18 per element: R1, R2 column-major
+  int section_rule_ = 0;           // QR of an integrated section (restart files name it), 0 otherwise
+  bool tubular_ = false;           // CST 1: the section points are rigkit's own layout
 };
 
 }  // namespace rigkit::solver::beam

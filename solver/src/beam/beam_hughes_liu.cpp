@@ -46,6 +46,9 @@ class HughesLiuBeam final : public BeamBlockBase {
   HughesLiuBeam(const BlockInput& in, const BeamSection& s, IntegratedSection cs)
       : BeamBlockBase(in, integrated_properties(cs, s), false), points_(std::move(cs.points)),
         nh_(material_->history_size()) {
+    section_rule_ = s.quadrature == 0 ? 2 : s.quadrature;
+    tubular_ = s.cst == 1;
+    for (const SectionPoint& q : points_) polar_ += q.weight * (q.s * q.s + q.t * q.t);
     const size_t n = size() * points_.size();
     stress_.assign(n, 0.0);
     strain_.assign(n, 0.0);
@@ -81,6 +84,33 @@ class HughesLiuBeam final : public BeamBlockBase {
     point_shear_[2 * at] = state.shear_s;
     point_shear_[2 * at + 1] = state.shear_t;
     return 0;
+  }
+
+  int restart_points() const override { return int(points_.size()); }
+  int extra_history_values() const override { return std::max(0, nh_ - 1); }
+
+  // The axial stress of the point, and the element's transverse shears
+  // Q_s, Q_t and torque T (elastic, from the co-rotated deformation) as
+  // point shears that give them back through set_initial_point: Q / A
+  // uniform, and T as tau_s = -T t / J_p, tau_t = T s / J_p with J_p the
+  // points' polar moment (they add no shear force on a symmetric section).
+  bool point_state(size_t e, int point, const NodalState& s, RestartPoint& out) const override {
+    if (e >= size() || point < 0 || size_t(point) >= points_.size()) return false;
+    const CorotatedState k = current_state(s, e);
+    const double L0 = initial_length(s.x0, e);
+    const double gamma_s = -0.5 * (k.theta1.z() + k.theta2.z()), gamma_t = 0.5 * (k.theta1.y() + k.theta2.y());
+    const double twist = k.theta2.x() - k.theta1.x();
+    const double* r0 = initial_resultants_.empty() ? kNoResultants : &initial_resultants_[3 * e];
+    const double Qs = r0[0] + shear_modulus_ * section_.shear_area * gamma_s;
+    const double Qt = r0[1] + shear_modulus_ * section_.shear_area * gamma_t;
+    const double T = r0[2] + shear_modulus_ * section_.torsion / L0 * twist;
+    const SectionPoint& q = points_[size_t(point)];
+    const double torsion = polar_ > 0 ? T / polar_ : 0;
+    const size_t at = e * points_.size() + size_t(point);
+    global_point_stress(k.frame, stress_[at], Qs / section_.area - torsion * q.t, Qt / section_.area + torsion * q.s,
+                        out.stress);
+    out.plastic_strain = nh_ > 0 ? history_[at * size_t(nh_)] : 0;
+    return true;
   }
 
   void forces(const NodalState& s, double dt, size_t begin, size_t end, double* fe, BlockEnergy& energy) override {
@@ -133,6 +163,7 @@ class HughesLiuBeam final : public BeamBlockBase {
  private:
   std::vector<SectionPoint> points_;
   int nh_;
+  double polar_ = 0;  // sum of w (s^2 + t^2) over the section points
   std::vector<double> stress_, strain_, history_;  // per element and section point
   std::vector<double> elastic_energy_;             // shear and torsion strain energy
   // Initial state: per point sigma_rs, sigma_rt; per element Q_s, Q_t, T. Empty without initial shear.

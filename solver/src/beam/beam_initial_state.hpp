@@ -30,6 +30,11 @@ class InitialStateReceiver {
   // Axial force (positive in tension) and torque (the internal torque
   // about +r, positive when the twist from node 1 to node 2 is).
   virtual void set_initial_resultants(size_t i, double axial_force, double torque) = 0;
+  // The cross-section rule an *INITIAL_STRESS_BEAM of this block names
+  // (RULE = QR), 0 for blocks without one; whether the section is a tube,
+  // whose points follow rigkit's own layout.
+  virtual int section_rule() const { return 0; }
+  virtual bool tubular_section() const { return false; }
 };
 
 }  // namespace rigkit::solver::beam

@@ -4,6 +4,7 @@
 // (*INITIAL_STRESS_BEAM) sets the axial stress and the plastic strain.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -42,6 +43,24 @@ class Truss final : public BeamBlockBase {
     stress_[e] = state.axial;
     if (nh_ > 0) history_[e * size_t(nh_)] = state.plastic_strain;
     return std::hypot(state.shear_s, state.shear_t);
+  }
+
+  int restart_points() const override { return 1; }
+  int extra_history_values() const override { return std::max(0, nh_ - 1); }
+
+  // The axial stress along the current axis.
+  bool point_state(size_t e, int point, const NodalState& s, RestartPoint& out) const override {
+    if (e >= size() || point != 0) return false;
+    const uint32_t a = conn_[2 * e], b = conn_[2 * e + 1];
+    Vec3 d(s.x[3 * size_t(b)] - s.x[3 * size_t(a)], s.x[3 * size_t(b) + 1] - s.x[3 * size_t(a) + 1],
+           s.x[3 * size_t(b) + 2] - s.x[3 * size_t(a) + 2]);
+    if (!(d.norm() > 0)) return false;
+    d.normalize();
+    Mat3 frame = Mat3::Identity();
+    frame.col(0) = d;
+    global_point_stress(frame, stress_[e], 0, 0, out.stress);
+    out.plastic_strain = nh_ > 0 ? history_[e * size_t(nh_)] : 0;
+    return true;
   }
 
   void forces(const NodalState& s, double dt, size_t begin, size_t end, double* fe, BlockEnergy& energy) override {

@@ -180,10 +180,12 @@ class Reader {
                                           s.cst == 0 ? fmt::format(": {0} x {0} Gauss points", rule) : ""));
       return false;
     }
-    if (s.cst != 0 && npts != 1) {
+    // A tube's points are rigkit's own layout: one card for all of them, or
+    // one per point in rigkit's order (what rigkit gravity-init writes).
+    if (s.cst != 0 && npts != 1 && npts != int64_t(points)) {
       refuse(r.where("npts"), fmt::format("beam element {}: NPTS {} for the tubular section {}, whose {} points are "
-                                          "rigkit's own layout; give one card (NPTS 1) for all points",
-                                          e.element_id, npts, s.id, points));
+                                          "rigkit's own layout; give one card (NPTS 1) for all points, or {} in "
+                                          "rigkit's order", e.element_id, npts, s.id, points, points));
       return false;
     }
     if (npts != int64_t(points) && npts != 1) {

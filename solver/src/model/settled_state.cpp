@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "airbag/airbags.hpp"
+#include "beam/beam_initial_state.hpp"
 #include "discrete/discrete.hpp"
 #include "model/model.hpp"
 
@@ -10,20 +11,28 @@ namespace rigkit::solver {
 
 namespace {
 
-void capture_points(const Model& model, const ElementBlock& block, bool shell, SettledState& out) {
-  const int points = block.stress_points();
+void capture_points(const Model& model, const ElementBlock& block, ElementState::Kind kind, int rule,
+                    SettledState& out) {
+  NodalState now;
+  now.x = model.nodes.x.data();
+  now.x0 = model.nodes.x0.data();
+  now.v = model.nodes.v.data();
+  now.omega = model.nodes.omega.data();
+  now.nodes = model.nodes.size();
+  const int points = block.restart_points();
   for (size_t i = 0; i < block.size(); ++i) {
     ElementState e;
     e.element_id = block.element_id(i);
     e.part_id = block.part_id();
-    e.shell = shell;
+    e.kind = kind;
+    e.rule = rule;
     bool complete = true;
     for (int p = 0; p < points && complete; ++p) {
       ElementBlock::RestartPoint s;
-      complete = block.point_state(i, p, model.nodes.x.data(), s);
+      complete = block.point_state(i, p, now, s);
       e.stress.insert(e.stress.end(), s.stress, s.stress + 6);
       e.plastic_strain.push_back(s.plastic_strain);
-      if (shell) e.zeta.push_back(s.zeta);
+      if (kind == ElementState::Kind::Shell) e.zeta.push_back(s.zeta);
     }
     if (complete) out.elements.push_back(std::move(e));  // eroded elements have no state to give
   }
@@ -79,15 +88,24 @@ SettledState capture_settled_state(const Model& model, const Airbags& airbags, b
     }
     const ResolvedPart* rp = model.resolved.part(part.id);
     const ResolvedSection* section = rp ? model.resolved.section(rp->section_id) : nullptr;
-    const bool shell = section && section->kind == SectionKind::Shell;
-    if (block.stress_points() == 0) {
-      out.not_kept.push_back(fmt::format("part {} ({}): its settled stresses are not written (dynain.k carries shells "
-                                         "and solids); it starts unstressed",
+    const SectionKind sk = section ? section->kind : SectionKind::Other;
+    if (block.restart_points() == 0 || (sk != SectionKind::Shell && sk != SectionKind::Solid && sk != SectionKind::Beam)) {
+      out.not_kept.push_back(fmt::format("part {} ({}): its settled state is not written (dynain.k carries shells, "
+                                         "solids, integrated beams and trusses); it starts unloaded",
                                          part.id, block.formulation()));
       continue;
     }
-    any_shell |= shell;
-    capture_points(model, block, shell, out);
+    const auto* beam = dynamic_cast<const beam::InitialStateReceiver*>(&block);
+    const ElementState::Kind kind = sk == SectionKind::Shell   ? ElementState::Kind::Shell
+                                    : sk == SectionKind::Solid ? ElementState::Kind::Solid
+                                                               : ElementState::Kind::Beam;
+    any_shell |= kind == ElementState::Kind::Shell;
+    capture_points(model, block, kind, beam ? beam->section_rule() : 0, out);
+    if (beam && beam->tubular_section())
+      out.not_kept.push_back(fmt::format(
+          "part {}: a tubular beam section; its points are written in rigkit's order, which LS-DYNA's is not "
+          "established to be (rigkit reads them back exactly)",
+          part.id));
     if (block.extra_history_values() > 0)
       out.not_kept.push_back(fmt::format("part {}: {} history value(s) per point beyond the effective plastic strain "
                                          "(NHISV 0 is written)",

@@ -48,7 +48,7 @@ class ShellBtBlock final : public ElementBlock {
   int stress_points() const override { return nip_; }
   double set_initial_stress(size_t i, int point, const double global_stress[6], double plastic_strain,
                             const double* x0) override;
-  bool point_state(size_t i, int point, const double* x, RestartPoint& out) const override;
+  bool point_state(size_t i, int point, const NodalState& s, RestartPoint& out) const override;
   int extra_history_values() const override { return std::max(0, history_size_ - 1); }
   size_t bytes() const override;
 
@@ -460,10 +460,10 @@ double ShellBtBlock::set_initial_stress(size_t i, int point, const double global
 }
 
 // The stored stress is in the co-rotational frame of the current geometry.
-bool ShellBtBlock::point_state(size_t i, int point, const double* x, RestartPoint& out) const {
+bool ShellBtBlock::point_state(size_t i, int point, const NodalState& s, RestartPoint& out) const {
   if (i >= size() || point < 0 || point >= nip_ || eroded_[i]) return false;
   double xi[4][3];
-  gather(x, i, xi);
+  gather(s.x, i, xi);
   Frame f;
   if (!shell::make_frame(xi, f)) return false;
   const size_t p = i * size_t(nip_) + size_t(point);

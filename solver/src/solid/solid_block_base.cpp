@@ -79,7 +79,7 @@ double SolidBlockBase::set_initial_stress(size_t e, int point, const double glob
   return 0;
 }
 
-bool SolidBlockBase::point_state(size_t e, int point, const double* /*x*/, RestartPoint& out) const {
+bool SolidBlockBase::point_state(size_t e, int point, const NodalState& /*s*/, RestartPoint& out) const {
   if (e >= size() || point < 0 || point >= points_) return false;
   if (const auto& gone = eroded(); !gone.empty() && gone[e]) return false;
   std::copy(stress(e, point), stress(e, point) + 6, out.stress);

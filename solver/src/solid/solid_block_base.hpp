@@ -39,7 +39,7 @@ class SolidBlockBase : public ElementBlock, public TemperatureReceiver {
   int stress_points() const override { return points_; }
   double set_initial_stress(size_t e, int point, const double global_stress[6], double plastic_strain,
                             const double* x0) override;
-  bool point_state(size_t e, int point, const double* x, RestartPoint& out) const override;
+  bool point_state(size_t e, int point, const NodalState& s, RestartPoint& out) const override;
   int extra_history_values() const override { return std::max(0, nh_ - 1); }
 
   // Stress of integration point p of element e (Voigt, global axes).

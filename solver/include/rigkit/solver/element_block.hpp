@@ -99,17 +99,19 @@ class ElementBlock {
   }
   // The state of point `point` of element i that a restart file
   // (*INITIAL_STRESS_* in dynain.k) carries: the Cauchy stress in global
-  // axes at the current coordinates x (Voigt xx yy zz xy yz zx), the
-  // effective plastic strain, and for shells the point's place through the
-  // thickness (zeta in [-1, 1]). False when the block keeps no such state
-  // or the element has eroded. The inverse of set_initial_stress.
+  // axes at the current state s (Voigt xx yy zz xy yz zx), the effective
+  // plastic strain, and for shells the point's place through the thickness
+  // (zeta in [-1, 1]). False when the block keeps no such state or the
+  // element has eroded. The inverse of the initial-stress setters.
   struct RestartPoint {
     double stress[6] = {0, 0, 0, 0, 0, 0};
     double plastic_strain = 0, zeta = 0;
   };
-  virtual bool point_state(size_t /*i*/, int /*point*/, const double* /*x*/, RestartPoint& /*out*/) const {
+  virtual bool point_state(size_t /*i*/, int /*point*/, const NodalState& /*s*/, RestartPoint& /*out*/) const {
     return false;
   }
+  // How many points point_state gives per element (0: none).
+  virtual int restart_points() const { return stress_points(); }
   // History values per point beyond the effective plastic strain (back
   // stresses, damage): a restart file from point_state does not carry them.
   virtual int extra_history_values() const { return 0; }

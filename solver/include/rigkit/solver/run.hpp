@@ -56,12 +56,15 @@ struct FieldEdit {
 };
 
 // The state of one element's integration points at the end of the run, as
-// *INITIAL_STRESS_SHELL / _SOLID carry it: Cauchy stresses in global axes
-// (6 per point, main-file units), effective plastic strains, and for shells
-// each point's zeta through the thickness.
+// *INITIAL_STRESS_SHELL / _SOLID / _BEAM carry it: Cauchy stresses in
+// global axes (6 per point, main-file units), effective plastic strains,
+// for shells each point's zeta through the thickness, for integrated beams
+// the section rule (RULE = QR).
 struct ElementState {
+  enum class Kind : uint8_t { Shell, Solid, Beam };
   int64_t element_id = 0, part_id = 0;
-  bool shell = false;
+  Kind kind = Kind::Solid;
+  int rule = 0;
   std::vector<double> stress, plastic_strain, zeta;
 };
 
