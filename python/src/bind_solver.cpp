@@ -381,11 +381,13 @@ void bind_solver(py::module_& m) {
       "run",
       [](const Deck& deck, double end_time, int threads, bool skip_contact, const std::string& settle,
          double damped_settle_fraction, double history_interval, std::vector<int64_t> history_nodes,
-         py::object progress, bool settle_only, double settle_ramp, bool capture_state, bool initial_velocities) {
+         py::object progress, bool settle_only, double settle_ramp, bool capture_state, bool initial_velocities,
+         double settle_step_factor) {
         solver::RunOptions o = run_options(end_time, threads, skip_contact, settle, damped_settle_fraction,
                                            history_interval, std::move(history_nodes));
         o.settle_only = settle_only;
         o.settle_ramp = settle_ramp;
+        o.settle_step_factor = settle_step_factor;
         o.capture_state = capture_state;
         o.initial_velocities = initial_velocities;
         // The first Python error raised while the solver runs; it ends the run.
@@ -421,7 +423,7 @@ void bind_solver(py::module_& m) {
       py::arg("settle") = "deck", py::arg("damped_settle_fraction") = 0.05, py::arg("history_interval") = -1.0,
       py::arg("history_nodes") = std::vector<int64_t>{}, py::arg("progress") = py::none(),
       py::arg("settle_only") = false, py::arg("settle_ramp") = 0.0, py::arg("capture_state") = false,
-      py::arg("initial_velocities") = true,
+      py::arg("initial_velocities") = true, py::arg("settle_step_factor") = 0.0,
       "Run a deck with the explicit solver (GIL released). progress(dict) is called every few hundred cycles; "
       "returning a false value other than None stops the run (status 'stopped'), raising stops it and "
       "re-raises. Unsupported keywords "

@@ -244,6 +244,21 @@ def test_beams_restart_with_their_section_stresses(tmp_path, tube):
     assert np.abs(continued.final_xyz - restarted.final_xyz).max() < 1e-6 * L
 
 
+def test_mass_scaled_settle_reaches_the_same_state(strip, tmp_path):
+    # The static state does not depend on mass: settled with mass scaled to
+    # 4 x the first step, the tip ends where the unscaled settle put it
+    # (within 0.5 %, the DR tolerance's residual), the report says what was
+    # scaled, and the GravInit deck (the deck's own masses) passes its checks.
+    (tmp_path / "strip.k").write_text(cantilever())
+    g = gravity_init(tmp_path / "strip.k", tmp_path / "out", step_factor=4)
+    assert g.passed, [c.as_dict() for c in g.checks] + g.problems
+    assert z_of(g.settle, TIP) == pytest.approx(z_of(strip.settle, TIP), rel=0.005)
+    assert any(a.startswith("settling with mass scaling to 4 x") for a in g.settle.approximations)
+    assert "*CONTROL_TIMESTEP" not in (tmp_path / "out" / g.gravinit_name).read_text()
+    with pytest.raises(rigkit.DeckError, match="settle_step_factor needs settle_only"):
+        rigkit.solver.run(str(tmp_path / "strip.k"), end_time=0.001, settle_step_factor=4.0)
+
+
 def test_written_files(strip):
     out = Path(strip.out_dir)
     assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",

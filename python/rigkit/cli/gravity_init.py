@@ -35,6 +35,9 @@ def register(sub) -> None:
     p.add_argument("--threads", type=int, default=0, help="OpenMP threads (0: OpenMP's default)")
     p.add_argument("--ramp-cycles", type=int, default=5000,
                    help="cycles over which gravity without a relaxation curve is ramped in (default 5000)")
+    p.add_argument("--step-factor", type=float, default=1.0,
+                   help="settle with mass scaled to this many times the first stable step (default 1: none); the "
+                        "static state does not depend on mass, and the GravInit deck keeps the deck's masses")
     p.add_argument("--check-time", type=float,
                    help="length of the at-rest check run in deck time units (default 50 ms)")
     p.add_argument("--speed-limit", type=float,
@@ -51,7 +54,7 @@ def run(args) -> int:
     try:
         result = gravity_init(args.main, args.out, method=args.method, threads=args.threads,
                               ramp_cycles=args.ramp_cycles, check_time=args.check_time,
-                              speed_limit=args.speed_limit, progress=display)
+                              speed_limit=args.speed_limit, step_factor=args.step_factor, progress=display)
     finally:
         if display is not None:
             display.close()

@@ -150,10 +150,12 @@ def _rel(path: Path, root: Path) -> str:
 
 
 def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cycles: int = DEFAULT_RAMP_CYCLES,
-                 check_time: float | None = None, speed_limit: float | None = None,
+                 check_time: float | None = None, speed_limit: float | None = None, step_factor: float = 1.0,
                  progress: Callable[[dict], object] | None = None) -> GravityInitResult:
     """Settle `main`, write the restart deck into out_dir (all or nothing) and
-    check it. check_time and speed_limit are in deck units (default 50 ms and
+    check it. step_factor > 1 settles with mass scaled to that many times
+    the first stable step (the static state does not depend on mass; the
+    GravInit deck keeps the deck's own masses). check_time and speed_limit are in deck units (default 50 ms and
     5 mm/s in the units the deck's gravity shows); a deck whose gravity is not
     in a known unit system needs both. Raises DeckError for keywords the
     solver cannot run, ValueError for a deck it cannot gravity-initialise.
@@ -173,7 +175,8 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
     # its convergence measure would pass as soon as they were damped out.
     # They stay in the GravInit deck.
     settle = run(deck, settle="deck" if method == "dr" else "damped", threads=threads, settle_only=True,
-                 settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress, initial_velocities=False)
+                 settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress, initial_velocities=False,
+                 settle_step_factor=float(step_factor) if step_factor > 1 else 0.0)
     settle.deck = str(main)
     if settle.status != "completed":
         raise RuntimeError(f"the settle {settle.status}: {settle.stop_reason}")

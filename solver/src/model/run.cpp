@@ -264,6 +264,19 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   const double shooting_speed = 10 * wave;
 
   TimeStep time_step(model, controls);
+  if (opt.settle_step_factor > 1) {
+    if (!opt.settle_only)
+      throw DeckError({error_at({}, "settle_step_factor needs settle_only: the transient would run with the settle's mass")});
+    const double first = time_step.compute(model, 1.0).dt;  // the stable step before the factor
+    if (first > 0) {
+      time_step.scale_mass_to(model, opt.settle_step_factor * first);
+      result.approximations.push_back(fmt::format(
+          "settling with mass scaling to {:g} x the first stable step ({:.6g}): the settled state is static, so it does "
+          "not depend on mass (gravity loads the physical mass); contact stiffness from nodal mass and step (SOFT 1) "
+          "and the damped settle's frequency see the scaled mass",
+          opt.settle_step_factor, opt.settle_step_factor * first));
+    }
+  }
   if (time_step.mass_scaling()) {
     if (controls.dt2ms > 0)
       result.approximations.push_back(

@@ -5,15 +5,19 @@
 
 namespace rigkit::solver {
 
-TimeStep::TimeStep(const Model& model, const Controls& controls) : target_(std::abs(controls.dt2ms)), dtinit_(controls.dtinit) {
+TimeStep::TimeStep(const Model& model, const Controls& controls) : dtinit_(controls.dtinit) {
+  dt_.resize(model.blocks.size());
+  for (size_t b = 0; b < model.blocks.size(); ++b) dt_[b].assign(model.blocks[b]->size(), 0);
+  if (controls.dt2ms != 0) scale_mass_to(model, std::abs(controls.dt2ms));
+}
+
+void TimeStep::scale_mass_to(const Model& model, double target) {
+  target_ = target;
   const size_t nb = model.blocks.size();
-  dt_.resize(nb);
-  mass_factor_.resize(nb);
-  element_mass_.resize(nb);
+  mass_factor_.assign(nb, {});
+  element_mass_.assign(nb, {});
   for (size_t b = 0; b < nb; ++b) {
     const ElementBlock& blk = *model.blocks[b];
-    dt_[b].assign(blk.size(), 0);
-    if (target_ <= 0) continue;
     mass_factor_[b].assign(blk.size(), 1.0);
     // The block's own nodal masses and element counts give each element's share.
     const size_t n = model.nodes.size();
@@ -51,7 +55,9 @@ TimeStep::Result TimeStep::compute(Model& model, double scale_factor) {
       if (target_ > 0) {
         double& factor = mass_factor_[b][e];
         dte *= std::sqrt(factor);
-        if (dte < target_) {
+        // An element without mass of its own (a spring or damper: its nodes'
+        // masses set its step) cannot be brought to the target this way.
+        if (dte < target_ && element_mass_[b][e] > 0) {
           // More mass: factor' = factor (target / dte)^2, spread equally on the element's nodes.
           // A node's rotary inertia grows in the same proportion as its mass:
           // otherwise a shell's or beam's rotational modes keep their speed

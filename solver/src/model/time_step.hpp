@@ -14,6 +14,10 @@
 // done here (approximation listed by the run): positive DT2MS is treated as
 // negative.
 //
+// Elements with no mass of their own (discrete springs and dampers) take
+// none: their step is set by their nodes' masses, which the elements around
+// them may have raised.
+//
 // An element's mass is not available through the block interface, so it is
 // estimated as the sum over its nodes of the block's nodal mass divided by
 // the number of the block's elements at that node: exact for meshes whose
@@ -40,6 +44,9 @@ class TimeStep {
   // and to the parts' added_mass.
   Result compute(Model& model, double scale_factor);
   bool mass_scaling() const { return target_ > 0; }
+  // Mass scaling to the step `target` (before the scale factor) from now on,
+  // as DT2MS < 0 does.
+  void scale_mass_to(const Model& model, double target);
 
  private:
   double target_ = 0;  // |DT2MS| (before the scale factor); 0 = none

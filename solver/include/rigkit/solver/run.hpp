@@ -43,6 +43,10 @@ struct RunOptions {
   double settle_ramp = 0;             // > 0: body loads with no relaxation curve are ramped in over this time while settling
   bool capture_state = false;         // fill RunResult::settled with what a restart deck needs
   bool initial_velocities = true;     // false: the deck's *INITIAL_VELOCITY_* are left out (at-rest checks)
+  // settle_only: > 1 scales mass (as DT2MS < 0) to this many times the first
+  // stable step while settling. The static state does not depend on mass;
+  // gravity loads the physical mass.
+  double settle_step_factor = 0;
 };
 
 // One record field a restart deck changes: the record whose first card is
