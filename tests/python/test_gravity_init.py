@@ -259,6 +259,24 @@ def test_mass_scaled_settle_reaches_the_same_state(strip, tmp_path):
         rigkit.solver.run(str(tmp_path / "strip.k"), end_time=0.001, settle_step_factor=4.0)
 
 
+def test_damped_settle_of_a_viscous_hourglass_strip_does_not_pass_as_converged(tmp_path):
+    # With IHQ 1 the strip's hourglass modes creep under its weight: the
+    # damped settle's kinetic energy stays above DRTOL 1e-6 of its peak. It
+    # once "converged" in a window at a turning point of its 70-NRCYCK
+    # swing, 3 % off the sag; now the window spans a period, the settle
+    # reports it did not converge (DRTERM 3 s), and the report warns. With
+    # IHQ 4 it converges within 1 % of the sag.
+    (tmp_path / "strip.k").write_text(cantilever().replace("250, 1.0e-6, 0.995", "250, 1.0e-6, 0.995, 3.0"))
+    g = gravity_init(tmp_path / "strip.k", tmp_path / "out", method="damped")
+    assert not g.converged and not g.passed
+    assert any("viscous hourglass" in w for w in g.warnings)
+    stiff = cantilever().replace("*CONTROL_TERMINATION", "*CONTROL_HOURGLASS\n4, 0.1\n*CONTROL_TERMINATION")
+    (tmp_path / "stiff.k").write_text(stiff)
+    g = gravity_init(tmp_path / "stiff.k", tmp_path / "out4", method="damped")
+    assert g.converged and not g.warnings
+    assert -z_of(g.settle, TIP) == pytest.approx(SAG_TIP, rel=0.01)
+
+
 def test_written_files(strip):
     out = Path(strip.out_dir)
     assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",

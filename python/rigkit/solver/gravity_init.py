@@ -77,6 +77,7 @@ class GravityInitResult:
     supports: list[dict] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)  # why a check could not run
     moved_blocks: dict = field(default_factory=dict)   # keyword -> blocks moved behind *END in the copied tree
+    warnings: list[str] = field(default_factory=list)  # what may have kept the settle from its static state
     speed_limit: float = 0.0
     check_time: float = 0.0
 
@@ -145,8 +146,15 @@ def at_rest_checks(settle: RunResult, check: RunResult, speed_limit: float, chec
     return checks, supports
 
 
-def _rel(path: Path, root: Path) -> str:
-    return str(path.relative_to(root))
+def settle_warnings(settle: RunResult) -> list[str]:
+    """What may keep a settle from its static state, one sentence each."""
+    viscous = [int(p["id"]) for p in settle.parts if "viscous hourglass" in p.get("formulation", "")]
+    if not viscous:
+        return []
+    shown = ", ".join(str(i) for i in viscous[:10]) + (f" and {len(viscous) - 10} more" if len(viscous) > 10 else "")
+    return [f"parts {shown}: viscous hourglass control (IHQ 1-3) does not resist a sustained load, so their hourglass "
+            "modes creep while settling. On the cantilever test a damped settle crept past its static sag and did "
+            "not converge. The stiffness forms (IHQ 4-6) hold."]
 
 
 def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cycles: int = DEFAULT_RAMP_CYCLES,
@@ -228,7 +236,8 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
             else:
                 checks, supports = at_rest_checks(settle, check, speed_limit, check_time)
         result = GravityInitResult(settle, check, checks, not_kept, [], str(out_dir), method, units_name, main_name,
-                                   gravinit, supports, problems, moved_total, speed_limit, check_time)
+                                   gravinit, supports, problems, moved_blocks=moved_total,
+                                   warnings=settle_warnings(settle), speed_limit=speed_limit, check_time=check_time)
         _write_report(stage, result)
         result.files = list(stage.files)
     return result
@@ -250,6 +259,7 @@ def report_dict(r: GravityInitResult) -> dict:
                     "blocks_behind_end": r.moved_blocks},
         "airbags": list(s.settled.get("airbags", ())),
         "not_kept": r.not_kept,
+        "warnings": r.warnings,
         "check": None if r.check is None else {
             "end_time": r.check.end_time, "cycles": r.check.cycles, "wall_seconds": r.check.wall_seconds,
             "speed_limit": r.speed_limit, "check_time": r.check_time,
@@ -280,6 +290,8 @@ def report_text(r: GravityInitResult) -> str:
     if r.supports:
         lines += ["", "support loads at the end of the check run:"]
         lines += [f"  {x['kind']} {x['id']}: {x['load']:.6g}" for x in r.supports]
+    if r.warnings:
+        lines += ["", "warnings:"] + [f"  - {w}" for w in r.warnings]
     lines += ["", "not carried into the GravInit deck:"] + [f"  - {n}" for n in r.not_kept or ["nothing"]]
     lines += ["", "approximations of the settle:"] + [f"  - {a}" for a in s["approximations"]]
     return "\n".join(lines) + "\n"

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -286,7 +287,8 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   }
   result.approximations.push_back(
       "dynamic relaxation convergence uses the kinetic energy of the deformable nodes and the rigid bodies, the largest "
-      "since the last check, as the distortional kinetic energy (a model moving as a whole does not converge); the "
+      "over a window of at least NRCYCK cycles and one period of the frequency estimated by a Rayleigh quotient of the "
+      "displacement (at most a quarter of the settle so far), as the distortional kinetic energy (a model moving as a whole does not converge); the "
       "relaxation factor and the damped settle act on the rigid bodies too");
   Simulation sim(model, loads, constraints, walls, time_step, couplings, shooting_speed);
 
@@ -334,7 +336,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     co.phase = damped && !loads.any_in_relaxation() ? Phase::Transient : Phase::Relaxation;
     co.scale_factor = controls.tssfdr;
     if (deck_relaxation) co.velocity_factor = controls.drfctr;
-    co.estimate_frequency = damped;
+    co.estimate_frequency = true;  // the damped settle's damping, and the convergence window's length
     if (damped && co.phase == Phase::Transient)
       result.approximations.push_back("damped settle: no load curve has SIDR 1 or 2, so the transient loads settle the model");
     if (damped)
@@ -342,7 +344,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
           "damped settle: mass-proportional damping at {} of critical for the lowest frequency, estimated each cycle by a "
           "Rayleigh quotient of the displacement",
           opt.damped_settle_fraction));
-    double peak = 0, window = 0;
+    double peak = 0, window = 0, window_start = 0;
     double ramp_time = std::max(0.0, opt.settle_ramp);
     const int64_t limit = 2'000'000;  // cycles: a relaxation that has not converged by then will not
     while (ok) {
@@ -360,17 +362,27 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       // The measure is the largest kinetic energy since the last check, not
       // the one at the check: a body swinging on its springs passes through
       // zero kinetic energy twice a period, and a check that fell there
-      // stopped the block of the settle test 0.5 % off its sag.
+      // stopped the block of the settle test 0.5 % off its sag. The window
+      // also spans one period of the frequency estimated (a cantilever
+      // swinging with a period of 70 NRCYCK passed DRTOL 1e-6 in a window at
+      // a turning point, 3 % off its static sag), but at most a quarter of
+      // the settle so far: the estimate goes to 0 at rest where nothing but
+      // an initial stress loads the model (its internal force vanishes).
       window = std::max(window, sim.distortional_kinetic());
       const double ratio = peak > 0 ? window / peak : 0;
       if (sim.cycles() % controls.nrcyck == 0) {
         result.relaxation.push_back({sim.cycles(), sim.time(), window, ratio});
-        // Not before a ramp is complete: the loads are still changing.
-        if (peak > 0 && ratio < controls.drtol && sim.time() >= ramp_time) {
-          result.relaxation_converged = true;
-          break;
+        const double omega = sim.frequency_estimate();
+        const double period = std::min(omega > 0 ? 2 * std::numbers::pi / omega : 0.0, 0.25 * sim.time());
+        if (sim.time() - window_start >= period) {
+          // Not before a ramp is complete: the loads are still changing.
+          if (peak > 0 && ratio < controls.drtol && sim.time() >= ramp_time) {
+            result.relaxation_converged = true;
+            break;
+          }
+          window = 0;
+          window_start = sim.time();
         }
-        window = 0;
       }
       if (sim.time() >= controls.drterm || sim.cycles() >= limit) break;
       if (sim.cycles() % 200 == 0 && !progress(true, ratio, controls.drterm)) {
