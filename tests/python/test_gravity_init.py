@@ -20,7 +20,7 @@ import rigkit
 import rigkit.solver
 import settle_decks
 from rigkit.solver import restart_files
-from rigkit.solver.gravity_init import gravity_init
+from rigkit.solver.gravity_init import gravity_init, report_dict
 
 pytestmark = pytest.mark.skipif(not rigkit.solver.available(), reason="this build has no solver")
 
@@ -275,6 +275,37 @@ def test_damped_settle_of_a_viscous_hourglass_strip_does_not_pass_as_converged(t
     g = gravity_init(tmp_path / "stiff.k", tmp_path / "out4", method="damped")
     assert g.converged and not g.warnings
     assert -z_of(g.settle, TIP) == pytest.approx(SAG_TIP, rel=0.01)
+
+
+def block_on_wall() -> str:
+    """A 1 m elastic cube of 1000 kg (2 x 2 x 2 hexes) 5 mm above a planar rigid wall at z = 0."""
+    ids = {(i, j, k): 1 + i + 3 * j + 9 * k for k in range(3) for j in range(3) for i in range(3)}
+    d = "*KEYWORD\n*NODE\n" + "".join(f"{n}, {0.5 * i}, {0.5 * j}, {0.005 + 0.5 * k}\n" for (i, j, k), n in ids.items())
+    d += "*ELEMENT_SOLID\n"
+    e = 1
+    for k in range(2):
+        for j in range(2):
+            for i in range(2):
+                c = [ids[(i + a, j + b, k + h)] for h in (0, 1) for a, b in ((0, 0), (1, 0), (1, 1), (0, 1))]
+                d += f"{e}, 1, " + ", ".join(map(str, c)) + "\n"
+                e += 1
+    d += "*PART\nblock\n1, 1, 1\n*SECTION_SOLID\n1, 1\n*MAT_ELASTIC\n1, 1000.0, 1.0e7, 0.3\n"
+    d += "*RIGIDWALL_PLANAR\n0, 0, 0, 0.0\n0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0\n"
+    return d + GRAVITY + "*CONTROL_DYNAMIC_RELAXATION\n250, 1.0e-8, 0.995\n*CONTROL_TERMINATION\n0.05\n*END\n"
+
+
+def test_support_loads_add_up_to_the_weight(tmp_path):
+    # The wall carries the whole weight m g at the end of the settle (1 %:
+    # the relaxation's velocity scaling shows in its last force sample) and
+    # through the check run, whose load-change row judges it (1 %).
+    (tmp_path / "wall.k").write_text(block_on_wall())
+    g = gravity_init(tmp_path / "wall.k", tmp_path / "out")
+    assert g.passed, [c.as_dict() for c in g.checks] + g.problems
+    total = report_dict(g)["settled_support_total"]
+    assert total["of_weight"] == pytest.approx(1.0, rel=0.01)
+    (row,) = [c for c in g.checks if c.name == "rigid wall 1 load change"]
+    assert row.passed and row.measured < 0.01
+    assert "along gravity, all together" in (tmp_path / "out" / "settle.txt").read_text()
 
 
 def test_written_files(strip):

@@ -74,7 +74,8 @@ class GravityInitResult:
     units: str
     main_name: str
     gravinit_name: str
-    supports: list[dict] = field(default_factory=list)
+    supports: list[dict] = field(default_factory=list)           # at the end of the check run
+    settled_supports: list[dict] = field(default_factory=list)   # at the end of the settle
     problems: list[str] = field(default_factory=list)  # why a check could not run
     moved_blocks: dict = field(default_factory=dict)   # keyword -> blocks moved behind *END in the copied tree
     warnings: list[str] = field(default_factory=list)  # what may have kept the settle from its static state
@@ -119,6 +120,16 @@ def _supports(result: RunResult) -> list[dict]:
     return out
 
 
+def _support_total(supports: list[dict], settle: RunResult) -> dict:
+    """The supports' force along gravity (on the supported side, so the
+    upward reaction counts positive) and its share of the weight."""
+    g = np.asarray(settle.body_acceleration, dtype=float)
+    norm = float(np.linalg.norm(g))
+    weight = settle.total_mass * norm
+    along = float(sum(np.dot(np.asarray(s["force"], dtype=float), g) / norm for s in supports)) if norm > 0 else 0.0
+    return {"along_gravity": along, "weight": weight, "of_weight": along / weight if weight > 0 else 0.0}
+
+
 def at_rest_checks(settle: RunResult, check: RunResult, speed_limit: float, check_time: float) -> tuple[list[Check], list[dict]]:
     """Step 8 of gravity-init: the GravInit deck run under gravity alone."""
     checks = [Check("largest nodal speed", check.peak_node_speed <= speed_limit, check.peak_node_speed, speed_limit,
@@ -152,7 +163,7 @@ def settle_warnings(settle: RunResult) -> list[str]:
     if not viscous:
         return []
     shown = ", ".join(str(i) for i in viscous[:10]) + (f" and {len(viscous) - 10} more" if len(viscous) > 10 else "")
-    return [f"parts {shown}: viscous hourglass control (IHQ 1-3) does not resist a sustained load, so their hourglass "
+    return [f"{'part' if len(viscous) == 1 else 'parts'} {shown}: viscous hourglass control (IHQ 1-3) does not resist a sustained load, so their hourglass "
             "modes creep while settling. On the cantilever test a damped settle crept past its static sag and did "
             "not converge. The stiffness forms (IHQ 4-6) hold."]
 
@@ -236,8 +247,9 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
             else:
                 checks, supports = at_rest_checks(settle, check, speed_limit, check_time)
         result = GravityInitResult(settle, check, checks, not_kept, [], str(out_dir), method, units_name, main_name,
-                                   gravinit, supports, problems, moved_blocks=moved_total,
-                                   warnings=settle_warnings(settle), speed_limit=speed_limit, check_time=check_time)
+                                   gravinit, supports=supports, problems=problems, moved_blocks=moved_total,
+                                   warnings=settle_warnings(settle), speed_limit=speed_limit, check_time=check_time,
+                                   settled_supports=_supports(settle))
         _write_report(stage, result)
         result.files = list(stage.files)
     return result
@@ -258,6 +270,8 @@ def report_dict(r: GravityInitResult) -> dict:
                     "field_edits": [e["why"] for e in s.settled.get("edits", ())],
                     "blocks_behind_end": r.moved_blocks},
         "airbags": list(s.settled.get("airbags", ())),
+        "settled_supports": r.settled_supports,
+        "settled_support_total": _support_total(r.settled_supports, s),
         "not_kept": r.not_kept,
         "warnings": r.warnings,
         "check": None if r.check is None else {
@@ -287,6 +301,12 @@ def report_text(r: GravityInitResult) -> str:
             lines.append(f"  [{'ok' if c.passed else 'FAIL'}] {c.name}: {c.measured:.4g} (limit {c.limit:.4g})  {c.detail}")
     for p in r.problems:
         lines.append(f"  [FAIL] {p}")
+    if r.settled_supports:
+        total = _support_total(r.settled_supports, r.settle)
+        lines += ["", "support loads at the end of the settle (contact interfaces and rigid walls):"]
+        lines += [f"  {x['kind']} {x['id']}: {x['load']:.6g}" for x in r.settled_supports]
+        lines.append(f"  along gravity, all together: {total['along_gravity']:.6g} = {total['of_weight']:.4f} of the "
+                     "weight (the rest is carried by constraints and springs to fixed nodes, which are not measured)")
     if r.supports:
         lines += ["", "support loads at the end of the check run:"]
         lines += [f"  {x['kind']} {x['id']}: {x['load']:.6g}" for x in r.supports]
