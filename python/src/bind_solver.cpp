@@ -278,6 +278,7 @@ py::dict result_dict(const Deck& deck, const solver::RunResult& r) {
     x["id"] = p.id;
     x["title"] = p.title;
     x["formulation"] = p.formulation;
+    x["viscous_hourglass"] = p.viscous_hourglass;
     x["mass"] = p.mass;
     x["added_mass"] = p.added_mass;
     x["elements"] = p.elements;

@@ -159,7 +159,7 @@ def at_rest_checks(settle: RunResult, check: RunResult, speed_limit: float, chec
 
 def settle_warnings(settle: RunResult) -> list[str]:
     """What may keep a settle from its static state, one sentence each."""
-    viscous = [int(p["id"]) for p in settle.parts if "viscous hourglass" in p.get("formulation", "")]
+    viscous = [int(p["id"]) for p in settle.parts if p.get("viscous_hourglass")]
     if not viscous:
         return []
     shown = ", ".join(str(i) for i in viscous[:10]) + (f" and {len(viscous) - 10} more" if len(viscous) > 10 else "")

@@ -237,6 +237,7 @@ Model build_model(const Deck& deck, ResolvedModel resolved, const Controls& cont
     }
     auto block = make_part_block(deck, p, *sec, in, curves);
     mp.formulation = block->formulation();
+    mp.viscous_hourglass = block->viscous_hourglass();
     const ElasticConstants ec = in.material ? in.material->elastic() : ElasticConstants{};
     if (ec.density > 0 && ec.youngs > 0) mp.wave_speed = std::max(ec.solid_wave_speed(), ec.bar_wave_speed());
     if (ec.youngs > 0 && ec.poisson < 0.5) mp.bulk_modulus = ec.bulk();

@@ -27,6 +27,7 @@ struct ModelPart {
   double wave_speed = 0;         // largest material wave speed (shooting-node criterion)
   double bulk_modulus = 0;       // of its material (contact penalty stiffness); 0 when it has none
   int block = -1;                // index into Model::blocks, -1 when the part has no elements
+  bool viscous_hourglass = false;  // its block's hourglass control is a viscous form (IHQ 1-3)
 };
 
 struct Model {

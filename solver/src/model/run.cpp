@@ -464,6 +464,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     s.id = p.id;
     s.title = p.title;
     s.formulation = p.formulation;
+    s.viscous_hourglass = p.viscous_hourglass;
     s.mass = p.mass;
     s.added_mass = p.added_mass;
     s.elements = p.elements;

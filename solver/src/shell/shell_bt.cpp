@@ -50,6 +50,7 @@ class ShellBtBlock final : public ElementBlock {
                             const double* x0) override;
   bool point_state(size_t i, int point, const NodalState& s, RestartPoint& out) const override;
   int extra_history_values() const override { return std::max(0, history_size_ - 1); }
+  bool viscous_hourglass() const override { return hourglass_form_ == HourglassForm::Viscous && any_hourglass_; }
   size_t bytes() const override;
 
  private:

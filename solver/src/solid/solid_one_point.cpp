@@ -44,6 +44,8 @@ class OnePointHex final : public SolidBlockBase {
     if (stiffness()) hourglass_force_.assign(size() * 12, 0.0);
   }
 
+  bool viscous_hourglass() const override { return !stiffness(); }
+
   std::string formulation() const override {
     const char* note = ihq_ == 3 || ihq_ == 5 ? "" : stiffness() ? " (run as IHQ 5)" : " (run as IHQ 3)";
     return fmt::format("constant stress solid (ELFORM 1), Flanagan-Belytschko {} hourglass IHQ {}{}",

@@ -115,6 +115,9 @@ class ElementBlock {
   // History values per point beyond the effective plastic strain (back
   // stresses, damage): a restart file from point_state does not carry them.
   virtual int extra_history_values() const { return 0; }
+  // Whether the block's hourglass control is a viscous form (IHQ 1-3),
+  // which does not resist a sustained load: its modes creep in long settles.
+  virtual bool viscous_hourglass() const { return false; }
   // Elements deleted by failure (1 = eroded); empty when the block never erodes.
   virtual const std::vector<uint8_t>& eroded() const { return no_erosion_; }
   // Bytes held per element (benchmarks report it).

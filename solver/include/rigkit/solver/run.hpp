@@ -158,6 +158,7 @@ struct ContactSummary {
 struct PartSummary {
   int64_t id = 0;
   std::string title, formulation;  // formulation as run (substitutions named)
+  bool viscous_hourglass = false;  // hourglass control of a viscous form (IHQ 1-3)
   double mass = 0, added_mass = 0;
   int64_t elements = 0, eroded = 0;
 };
