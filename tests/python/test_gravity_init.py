@@ -308,6 +308,16 @@ def test_support_loads_add_up_to_the_weight(tmp_path):
     assert "along gravity, all together" in (tmp_path / "out" / "settle.txt").read_text()
 
 
+def test_without_matplotlib_the_report_says_the_picture_is_missing(tmp_path, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises ImportError
+    (tmp_path / "main.k").write_text(block_on_springs())
+    g = gravity_init(tmp_path / "main.k", tmp_path / "out")
+    assert g.passed and "settle.png" not in g.files
+    assert "settle.png not written: matplotlib is not installed" in (tmp_path / "out" / "settle.txt").read_text()
+
+
 def test_written_files(strip):
     out = Path(strip.out_dir)
     assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",

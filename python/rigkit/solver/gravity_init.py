@@ -81,6 +81,7 @@ class GravityInitResult:
     warnings: list[str] = field(default_factory=list)  # what may have kept the settle from its static state
     speed_limit: float = 0.0
     check_time: float = 0.0
+    report_notes: list[str] = field(default_factory=list)  # parts of the report that could not be made
 
     @property
     def converged(self) -> bool:
@@ -280,6 +281,7 @@ def report_dict(r: GravityInitResult) -> dict:
             "checks": [c.as_dict() for c in r.checks], "supports": r.supports,
             "approximations": r.check.approximations},
         "problems": r.problems,
+        "report_notes": r.report_notes,
         "files": r.files,
     }
 
@@ -314,22 +316,28 @@ def report_text(r: GravityInitResult) -> str:
         lines += ["", "warnings:"] + [f"  - {w}" for w in r.warnings]
     lines += ["", "not carried into the GravInit deck:"] + [f"  - {n}" for n in r.not_kept or ["nothing"]]
     lines += ["", "approximations of the settle:"] + [f"  - {a}" for a in s["approximations"]]
+    lines += [f"note: {n}" for n in r.report_notes]
     return "\n".join(lines) + "\n"
 
 
 def _write_report(stage, r: GravityInitResult) -> None:
-    stage.write_text("settle.txt", report_text(r))
     _plot(stage, r)
+    stage.write_text("settle.txt", report_text(r))
     r.files = list(stage.files) + ["settle.json"]
     stage.write_text("settle.json", json.dumps(report_dict(r), indent=2, default=float))
 
 
 def _plot(stage, r: GravityInitResult) -> None:
-    """settle.png: the relaxation measure and its kinetic energy against cycles."""
+    """settle.png: the relaxation measure against cycles (matplotlib, the
+    package's `plot` extra; without it the report says the picture is missing)."""
     rel = r.settle.relaxation
     if not len(rel.get("cycle", ())):
         return
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        r.report_notes.append("settle.png not written: matplotlib is not installed (pip install 'rigkit[plot]')")
+        return
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
