@@ -18,17 +18,6 @@ sys.path.insert(0, str(ROOT / "examples"))
 from models import airride, ballast, bogie, materials, tractor, trailer  # noqa: E402
 
 
-@pytest.fixture(scope="module")
-def reference() -> Path:
-    path = Path(os.environ.get("RIGKIT_REFERENCE", ROOT.parent / "shared" / "reference"))
-    if not (path / "vehicles.json").is_file():
-        # CI has ../shared beside the checkout and must not skip (see .ci/run).
-        if os.environ.get("RIGKIT_REQUIRE_CORPUS") == "1":
-            pytest.fail(f"reference sheets not found at {path} and RIGKIT_REQUIRE_CORPUS=1")
-        pytest.skip(f"reference sheets not found at {path} (set RIGKIT_REFERENCE)")
-    return path
-
-
 def test_coupon_table(reference):
     table = json.loads((reference / "trailer-materials.json").read_text())["materials"]
     assert len(table) == len(materials.COUPONS)
