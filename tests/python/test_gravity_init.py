@@ -318,6 +318,15 @@ def test_without_matplotlib_the_report_says_the_picture_is_missing(tmp_path, mon
     assert "settle.png not written: matplotlib is not installed" in (tmp_path / "out" / "settle.txt").read_text()
 
 
+def test_a_settle_stopped_by_its_cycle_limit_is_not_converged_and_still_reported(tmp_path):
+    (tmp_path / "strip.k").write_text(cantilever())
+    g = gravity_init(tmp_path / "strip.k", tmp_path / "out", max_cycles=2000)
+    assert g.settle.relaxation_cycles == 2000 and not g.converged and not g.passed
+    text = (tmp_path / "out" / "settle.txt").read_text()
+    assert text.startswith("rigkit gravity-init strip.k -> stripGravInit.k\nFAIL: the settle did not converge")
+    assert "NOT converged" in text and "last check: cycle 2000" in text
+
+
 def test_written_files(strip):
     out = Path(strip.out_dir)
     assert {"strip.k", "nodesin.k", "dynain.k", "stripGravInit.k", "settle.json", "settle.txt",
@@ -352,6 +361,7 @@ def test_not_kept_is_reported(strip):
     text = (Path(strip.out_dir) / "settle.txt").read_text()
     assert text.startswith("rigkit gravity-init strip.k -> stripGravInit.k\nPASS")
     assert "not carried into the GravInit deck" in text
+    assert "part 1 (strip) held 100% of the kinetic energy" in text
 
 
 def test_disable_behind_end_keeps_every_other_byte():

@@ -38,6 +38,9 @@ def register(sub) -> None:
     p.add_argument("--step-factor", type=float, default=1.0,
                    help="settle with mass scaled to this many times the first stable step (default 1: none); the "
                         "static state does not depend on mass, and the GravInit deck keeps the deck's masses")
+    p.add_argument("--max-cycles", type=int, default=2_000_000,
+                   help="stop a settle that has not converged after this many cycles (default 2,000,000); "
+                        "the files are still written and the exit code is 3")
     p.add_argument("--check-time", type=float,
                    help="length of the at-rest check run in deck time units (default 50 ms)")
     p.add_argument("--speed-limit", type=float,
@@ -54,7 +57,8 @@ def run(args) -> int:
     try:
         result = gravity_init(args.main, args.out, method=args.method, threads=args.threads,
                               ramp_cycles=args.ramp_cycles, check_time=args.check_time,
-                              speed_limit=args.speed_limit, step_factor=args.step_factor, progress=display)
+                              speed_limit=args.speed_limit, step_factor=args.step_factor,
+                              max_cycles=args.max_cycles, progress=display)
     finally:
         if display is not None:
             display.close()

@@ -171,6 +171,7 @@ def settle_warnings(settle: RunResult) -> list[str]:
 
 def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cycles: int = DEFAULT_RAMP_CYCLES,
                  check_time: float | None = None, speed_limit: float | None = None, step_factor: float = 1.0,
+                 max_cycles: int = 2_000_000,
                  progress: Callable[[dict], object] | None = None) -> GravityInitResult:
     """Settle `main`, write the restart deck into out_dir (all or nothing) and
     check it. step_factor > 1 settles with mass scaled to that many times
@@ -196,7 +197,7 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
     # They stay in the GravInit deck.
     settle = run(deck, settle="deck" if method == "dr" else "damped", threads=threads, settle_only=True,
                  settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress, initial_velocities=False,
-                 settle_step_factor=float(step_factor) if step_factor > 1 else 0.0)
+                 settle_step_factor=float(step_factor) if step_factor > 1 else 0.0, settle_cycle_limit=max_cycles)
     settle.deck = str(main)
     if settle.status != "completed":
         raise RuntimeError(f"the settle {settle.status}: {settle.stop_reason}")
@@ -286,6 +287,20 @@ def report_dict(r: GravityInitResult) -> dict:
     }
 
 
+def _where_the_motion_is(settle: RunResult) -> list[str]:
+    """The last convergence check: its measure, and the part that held most of the kinetic energy."""
+    rel = settle.relaxation
+    if not len(rel.get("cycle", ())):
+        return []
+    line = f"last check: cycle {int(rel['cycle'][-1])}, measure {float(rel['ratio'][-1]):.3g} of its peak"
+    if len(rel.get("leading_part", ())) and int(rel["leading_part"][-1]) != 0:
+        part = int(rel["leading_part"][-1])
+        title = next((p.get("title", "") for p in settle.parts if int(p["id"]) == part), "")
+        line += (f"; part {part}{f' ({title})' if title else ''} held {float(rel['leading_share'][-1]):.0%} of the "
+                 "kinetic energy")
+    return [line]
+
+
 def report_text(r: GravityInitResult) -> str:
     d = report_dict(r)
     s = d["settle"]
@@ -296,6 +311,7 @@ def report_text(r: GravityInitResult) -> str:
              f"settle ({r.method}): {s['cycles']} cycles, pseudo-time {s['pseudo_time']:.6g}, "
              f"{'converged' if r.converged else 'NOT converged'}, {s['wall_seconds']:.1f} s wall",
              f"mass {s['mass']:.6g}, weight {s['weight']:.6g} (units: {r.units}); work of the loads {s['external_work']:.6g}"]
+    lines += _where_the_motion_is(r.settle)
     if r.check is not None:
         lines += ["", f"at-rest check: the GravInit deck for {r.check.end_time:.6g} under gravity, initial velocities "
                       f"left out ({r.check.cycles} cycles)"]

@@ -78,7 +78,8 @@ def run(deck_or_path, out_dir: str | Path | None = None, end_time: float | None 
         skip_contact: bool = False, settle: str = "deck", progress: Callable[[dict], object] | None = None, *,
         history_nodes=(), history_interval: float | None = None, damped_settle_fraction: float = 0.05,
         criteria_file=None, settle_only: bool = False, settle_ramp: float = 0.0, capture_state: bool = False,
-        initial_velocities: bool = True, settle_step_factor: float = 0.0) -> RunResult:
+        initial_velocities: bool = True, settle_step_factor: float = 0.0,
+        settle_cycle_limit: int = 2_000_000) -> RunResult:
     """Run a deck (a rigkit.Deck or the path of its main file).
 
     end_time None: the deck's *CONTROL_TERMINATION. settle: 'deck' (its
@@ -92,7 +93,8 @@ def run(deck_or_path, out_dir: str | Path | None = None, end_time: float | None 
     curve; capture_state returns what a restart deck needs (result.settled);
     initial_velocities=False leaves the deck's initial velocities out;
     settle_step_factor > 1 (with settle_only) settles with mass scaled to
-    that many times the first stable step. With out_dir, the energy history, node,
+    that many times the first stable step; settle_cycle_limit stops a settle
+    that has not converged after that many cycles. With out_dir, the energy history, node,
     accelerometer and rigid-wall histories, nodesin.k, run.json and run.txt
     are written there (all or nothing).
 
@@ -118,7 +120,8 @@ def run(deck_or_path, out_dir: str | Path | None = None, end_time: float | None 
                      history_interval=-1.0 if history_interval is None else float(history_interval),
                      history_nodes=nodes, progress=progress, settle_only=bool(settle_only),
                      settle_ramp=float(settle_ramp), capture_state=bool(capture_state),
-                     initial_velocities=bool(initial_velocities), settle_step_factor=float(settle_step_factor))
+                     initial_velocities=bool(initial_velocities), settle_step_factor=float(settle_step_factor),
+                     settle_cycle_limit=int(settle_cycle_limit))
     result = RunResult.from_native(raw, deck=name, options=options)
     if not result.accelerometers:  # a solver that does not list them: the deck's own
         result.accelerometers = accelerometers

@@ -346,7 +346,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
           opt.damped_settle_fraction));
     double peak = 0, window = 0, window_start = 0;
     double ramp_time = std::max(0.0, opt.settle_ramp);
-    const int64_t limit = 2'000'000;  // cycles: a relaxation that has not converged by then will not
+    const int64_t limit = opt.settle_cycle_limit;  // cycles: a relaxation that has not converged by then stops
     while (ok) {
       co.damping = damped ? 2 * opt.damped_settle_fraction * sim.frequency_estimate() : 0;
       if (!sim.cycle(co)) {
@@ -371,7 +371,14 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       window = std::max(window, sim.distortional_kinetic());
       const double ratio = peak > 0 ? window / peak : 0;
       if (sim.cycles() % controls.nrcyck == 0) {
-        result.relaxation.push_back({sim.cycles(), sim.time(), window, ratio});
+        RelaxationSample sample{sim.cycles(), sim.time(), window, ratio};
+        // Where the motion is: the part with the most kinetic energy.
+        const std::vector<double>& pk = sim.energies().part_kinetic;
+        if (const auto most = std::max_element(pk.begin(), pk.end()); most != pk.end() && sim.energies().kinetic > 0) {
+          sample.leading_part = model.parts[size_t(most - pk.begin())].id;
+          sample.leading_share = *most / sim.energies().kinetic;
+        }
+        result.relaxation.push_back(sample);
         const double omega = sim.frequency_estimate();
         const double period = std::min(omega > 0 ? 2 * std::numbers::pi / omega : 0.0, 0.25 * sim.time());
         if (sim.time() - window_start >= period) {

@@ -47,6 +47,7 @@ struct RunOptions {
   // stable step while settling. The static state does not depend on mass;
   // gravity loads the physical mass.
   double settle_step_factor = 0;
+  int64_t settle_cycle_limit = 2'000'000;  // a settle that has not converged by then stops (not converged)
 };
 
 // One record field a restart deck changes: the record whose first card is
@@ -91,6 +92,8 @@ struct SettledState {
 struct RelaxationSample {
   int64_t cycle = 0;
   double time = 0, kinetic = 0, ratio = 0;  // kinetic: the measure's window maximum; ratio to its peak
+  int64_t leading_part = 0;                 // the part with the most kinetic energy at the check (0: none)
+  double leading_share = 0;                 // its share of the model's kinetic energy then
 };
 
 // Energies at one output time (deck units). Per part: same order as
