@@ -123,6 +123,15 @@ py::list contacts_list(const solver::RunResult& r) {
     x["edges"] = c.edges;
     x["beams"] = c.beams;
     x["initial_edge_overlaps"] = c.initial_edge_overlaps;
+    py::list loads;
+    for (const solver::ContactPartLoad& p : c.part_loads) {
+      py::dict l;
+      l["part"] = p.part_id;
+      l["force"] = py::make_tuple(p.force[0], p.force[1], p.force[2]);
+      l["at"] = py::make_tuple(p.at[0], p.at[1], p.at[2]);
+      loads.append(l);
+    }
+    x["part_loads"] = loads;
     out.append(x);
   }
   return out;
@@ -141,6 +150,9 @@ py::list contact_forces_list(const solver::RunResult& r) {
     x["impulse_x"] = to_numpy(h.impulse_x);
     x["impulse_y"] = to_numpy(h.impulse_y);
     x["impulse_z"] = to_numpy(h.impulse_z);
+    x["cx"] = to_numpy(h.cx);
+    x["cy"] = to_numpy(h.cy);
+    x["cz"] = to_numpy(h.cz);
     out.append(x);
   }
   return out;
@@ -230,6 +242,17 @@ py::dict settled_dict(const solver::SettledState& s) {
     bags.append(x);
   }
   d["airbags"] = bags;
+  py::list springs;
+  for (const solver::SpringState& k : s.springs) {
+    py::dict x;
+    x["element_id"] = k.element_id;
+    x["part_id"] = k.part_id;
+    x["nodes"] = py::make_tuple(k.node1, k.node2);
+    x["force"] = k.force;
+    x["deflection"] = k.deflection;
+    springs.append(x);
+  }
+  d["springs"] = springs;
   d["not_kept"] = s.not_kept;
   return d;
 }
@@ -274,6 +297,7 @@ py::dict result_dict(const Deck& deck, const solver::RunResult& r) {
   d["relaxation_time"] = r.relaxation_time;
   d["relaxation_cycles"] = r.relaxation_cycles;
   d["model_mass"] = r.model_mass;
+  d["free_mass"] = r.free_mass;
   d["shooting_nodes_checked"] = r.shooting_nodes_checked;
   d["part_ids"] = to_numpy(r.part_ids);
   py::list parts;

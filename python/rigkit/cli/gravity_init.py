@@ -11,7 +11,8 @@ settle.png). It ends by running the GravInit deck under gravity alone and
 checking that it starts at rest.
 
 Exit codes: 0 settled and at rest by every check, 3 the settle did not
-converge or a check failed, 1 an error (unsupported keywords, a failed run).
+converge or a check failed, 1 an error (unsupported keywords, a failed run),
+2 a usage error.
 """
 from __future__ import annotations
 
@@ -41,6 +42,9 @@ def register(sub) -> None:
     p.add_argument("--max-cycles", type=int, default=2_000_000,
                    help="stop a settle that has not converged after this many cycles (default 2,000,000); "
                         "the files are still written and the exit code is 3")
+    p.add_argument("--damping", type=float, default=None,
+                   help="damped settling's mass-proportional damping as a fraction of critical for the lowest "
+                        "frequency estimated (default 1: critical, the fastest decay of the slowest mode)")
     p.add_argument("--check-time", type=float,
                    help="length of the at-rest check run in deck time units (default 50 ms)")
     p.add_argument("--speed-limit", type=float,
@@ -51,14 +55,19 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from rigkit.solver.gravity_init import gravity_init, report_dict, report_text
+    from rigkit.solver.gravity_init import DEFAULT_DAMPING, gravity_init, report_dict, report_text
 
+    if args.damping is not None and args.method != "damped":
+        sys.stderr.write("rigkit gravity-init: --damping applies to --method damped only (dynamic relaxation "
+                         "damps by the deck's DRFCTR)\n")
+        return 2
     display = None if args.no_progress else ProgressDisplay()
     try:
         result = gravity_init(args.main, args.out, method=args.method, threads=args.threads,
                               ramp_cycles=args.ramp_cycles, check_time=args.check_time,
                               speed_limit=args.speed_limit, step_factor=args.step_factor,
-                              max_cycles=args.max_cycles, progress=display)
+                              max_cycles=args.max_cycles,
+                              damping=DEFAULT_DAMPING if args.damping is None else args.damping, progress=display)
     finally:
         if display is not None:
             display.close()

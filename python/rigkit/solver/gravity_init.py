@@ -32,6 +32,12 @@ from rigkit.solver.result import RunResult
 
 METHODS = ("dr", "damped")
 DEFAULT_RAMP_CYCLES = 5000
+# The damped settle's damping, as a fraction of critical for the lowest
+# frequency the solver estimates. Mass-proportional damping slows every
+# mode to a decay rate of fraction x omega_1, so a settle is fastest near
+# critical; rigkit run's 0.05 (a transient's light damping) needs some 20
+# times as many cycles.
+DEFAULT_DAMPING = 1.0
 DEFAULT_CHECK_TIME_S = 0.05     # 50 ms, the issue's at-rest check
 SPEED_LIMIT_MM_S = 5.0          # largest nodal speed at rest
 KINETIC_FRACTION = 1e-3         # of the settling work
@@ -82,6 +88,7 @@ class GravityInitResult:
     speed_limit: float = 0.0
     check_time: float = 0.0
     report_notes: list[str] = field(default_factory=list)  # parts of the report that could not be made
+    damping: float | None = None  # the damped settle's fraction of critical (None for dynamic relaxation)
 
     @property
     def converged(self) -> bool:
@@ -104,14 +111,19 @@ def unit_system(gravity: float) -> tuple[str, float, float] | None:
 
 def _supports(result: RunResult) -> list[dict]:
     """The load each contact interface and rigid wall carries at its last
-    sample (the magnitude of the force on its slave side)."""
+    sample (the magnitude of the force on its slave side), with where a
+    penalty contact's force acts (a tyre's contact patch)."""
     out = []
+    titles = {int(c["id"]): c.get("title", "") for c in result.contacts}
     for h in result.contact_forces:
         if len(h["time"]):
             f = np.array([h["fx"][-1], h["fy"][-1], h["fz"][-1]])
             first = np.array([h["fx"][0], h["fy"][0], h["fz"][0]])
-            out.append({"kind": "contact", "id": int(h["id"]), "force": f.tolist(), "load": float(np.linalg.norm(f)),
-                        "first_load": float(np.linalg.norm(first))})
+            at = [float(h[k][-1]) for k in ("cx", "cy", "cz")] if len(h.get("cx", ())) else []
+            out.append({"kind": "contact", "id": int(h["id"]), "title": titles.get(int(h["id"]), ""),
+                        "force": f.tolist(), "load": float(np.linalg.norm(f)),
+                        "first_load": float(np.linalg.norm(first)),
+                        "at": at if at and all(math.isfinite(v) for v in at) else None})
     for w in result.rigid_walls:
         if len(w["time"]):
             out.append({"kind": "rigid wall", "id": int(w["id"]), "load": float(abs(w["normal_force"][-1])),
@@ -121,14 +133,111 @@ def _supports(result: RunResult) -> list[dict]:
     return out
 
 
+def supported_weight(settle: RunResult) -> float:
+    """The weight the supports carry: of the mass free to move (what no SPC
+    or MAT_RIGID CON1 holds in all three translations: not the road)."""
+    mass = settle.free_mass if settle.free_mass is not None else settle.total_mass
+    return float(mass) * float(np.linalg.norm(settle.body_acceleration))
+
+
 def _support_total(supports: list[dict], settle: RunResult) -> dict:
-    """The supports' force along gravity (on the supported side, so the
-    upward reaction counts positive) and its share of the weight."""
+    """The supports' force along the body load's acceleration (LOAD_BODY's
+    base acceleration points up for gravity down: on the supported side the
+    upward reaction counts positive) and its share of the supported weight."""
     g = np.asarray(settle.body_acceleration, dtype=float)
     norm = float(np.linalg.norm(g))
-    weight = settle.total_mass * norm
+    weight = supported_weight(settle)
     along = float(sum(np.dot(np.asarray(s["force"], dtype=float), g) / norm for s in supports)) if norm > 0 else 0.0
     return {"along_gravity": along, "weight": weight, "of_weight": along / weight if weight > 0 else 0.0}
+
+
+WHEEL_WORDS = ("tire", "tyre", "wheel")
+
+
+def wheel_rows(settle: RunResult) -> list[dict]:
+    """The wheels at the end of the settle: the slave parts of penalty
+    contacts whose title names a tire, tyre or wheel, each with the force
+    the contact exerts on it and where it acts (its contact patch)."""
+    titles = {int(p["id"]): p.get("title", "") for p in settle.parts}
+    rows = []
+    for c in settle.contacts:
+        for p in c.get("part_loads", ()):
+            title = titles.get(int(p["part"]), "")
+            at = [float(v) for v in p["at"]]
+            if any(w in title.lower() for w in WHEEL_WORDS) and all(math.isfinite(v) for v in at):
+                rows.append({"part": int(p["part"]), "title": title, "contact": int(c["id"]),
+                             "force": [float(v) for v in p["force"]], "at": at})
+    return rows
+
+
+def wheel_loads(wheels: list[dict], settle: RunResult) -> dict:
+    """Each wheel's load along gravity, the axles and, for a five-axle
+    tractor-semitrailer, the report's axle groups M1, M2+M3, M4+M5 (also
+    in mass units: load / |g|).
+
+    Axles: the wheels sorted along the horizontal direction in which their
+    contact patches spread most, front (that direction's largest coordinate)
+    first; a new axle starts where the gap to the previous wheel exceeds 5 %
+    of the wheelbase (tandem axles are some 1.3 m apart, the wheels of one
+    axle share their position to a few millimetres)."""
+    g = np.asarray(settle.body_acceleration, dtype=float)
+    norm = float(np.linalg.norm(g))
+    if norm == 0 or not wheels:
+        return {"wheels": [], "axles": [], "groups": {}}
+    up = g / norm  # LOAD_BODY's base acceleration: up for gravity down
+    rows = [dict(w, load=float(np.dot(np.asarray(w["force"], dtype=float), up))) for w in wheels]
+    pts = np.array([r["at"] for r in rows])
+    flat = pts - np.outer(pts @ up, up)  # onto the ground plane
+    flat -= flat.mean(axis=0)
+    axis = np.linalg.svd(flat, full_matrices=False)[2][0] if len(rows) > 1 else np.array([1.0, 0.0, 0.0])
+    axis = axis if axis[np.argmax(np.abs(axis))] > 0 else -axis
+    for r, p in zip(rows, pts):
+        r["station"] = float(p @ axis)
+    rows.sort(key=lambda r: -r["station"])
+    span = rows[0]["station"] - rows[-1]["station"]
+    axles: list[list[dict]] = []
+    for r in rows:
+        if axles and axles[-1][-1]["station"] - r["station"] <= 0.05 * span:
+            axles[-1].append(r)
+        else:
+            axles.append([r])
+    axle_rows = [{"wheels": [w["part"] for w in a], "station": float(np.mean([w["station"] for w in a])),
+                  "load": float(sum(w["load"] for w in a)), "mass": float(sum(w["load"] for w in a) / norm)}
+                 for a in axles]
+    groups = {}
+    if len(axle_rows) == 5:
+        for name, members in (("M1", (0,)), ("M2+M3", (1, 2)), ("M4+M5", (3, 4))):
+            load = sum(axle_rows[i]["load"] for i in members)
+            groups[name] = {"load": load, "mass": load / norm}
+    total = sum(r["load"] for r in rows)
+    weight = supported_weight(settle)
+    return {"wheels": rows, "axles": axle_rows, "groups": groups, "total": total,
+            "of_weight": total / weight if weight > 0 else 0.0, "direction": axis.tolist()}
+
+
+def spring_loads(settle: RunResult) -> list[dict]:
+    """Per discrete-spring part: how many springs, their mean settled force
+    (tension positive) and deflection; and its spring sets, the springs
+    between the same two nodes in this and other parts summed (an air
+    spring's Maxwell and quasi-static branches are one bag)."""
+    springs = list(settle.settled.get("springs", ()))
+    if not springs:
+        return []
+    titles = {int(p["id"]): p.get("title", "") for p in settle.parts}
+    by_pair: dict[tuple, float] = {}
+    for k in springs:
+        pair = tuple(sorted(int(n) for n in k["nodes"]))
+        by_pair[pair] = by_pair.get(pair, 0.0) + float(k["force"])
+    out = []
+    for pid in sorted({int(k["part_id"]) for k in springs}):
+        mine = [k for k in springs if int(k["part_id"]) == pid]
+        sets = sorted({tuple(sorted(int(n) for n in k["nodes"])) for k in mine})
+        set_forces = [by_pair[p] for p in sets]
+        out.append({"part": pid, "title": titles.get(pid, ""), "springs": len(mine),
+                    "mean_force": float(np.mean([k["force"] for k in mine])),
+                    "mean_deflection": float(np.mean([k["deflection"] for k in mine])),
+                    "set_forces": set_forces})
+    return out
 
 
 def at_rest_checks(settle: RunResult, check: RunResult, speed_limit: float, check_time: float) -> tuple[list[Check], list[dict]]:
@@ -171,13 +280,14 @@ def settle_warnings(settle: RunResult) -> list[str]:
 
 def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cycles: int = DEFAULT_RAMP_CYCLES,
                  check_time: float | None = None, speed_limit: float | None = None, step_factor: float = 1.0,
-                 max_cycles: int = 2_000_000,
+                 max_cycles: int = 2_000_000, damping: float = DEFAULT_DAMPING,
                  progress: Callable[[dict], object] | None = None) -> GravityInitResult:
     """Settle `main`, write the restart deck into out_dir (all or nothing) and
     check it. step_factor > 1 settles with mass scaled to that many times
     the first stable step (the static state does not depend on mass; the
     GravInit deck keeps the deck's own masses). check_time and speed_limit are in deck units (default 50 ms and
-    5 mm/s in the units the deck's gravity shows); a deck whose gravity is not
+    5 mm/s in the units the deck's gravity shows); damping is the damped
+    settle's fraction of critical damping (method "damped" only); a deck whose gravity is not
     in a known unit system needs both. Raises DeckError for keywords the
     solver cannot run, ValueError for a deck it cannot gravity-initialise.
     progress(dict) is called as in rigkit.solver.run, for the settle and then
@@ -187,6 +297,8 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
 
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, not {method!r}")
+    if not damping > 0:
+        raise ValueError(f"damping must be a positive fraction of critical, not {damping!r}")
     main = Path(main)
     out_dir = Path(out_dir)
     deck = rigkit.Deck.load(str(main))
@@ -197,7 +309,8 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
     # They stay in the GravInit deck.
     settle = run(deck, settle="deck" if method == "dr" else "damped", threads=threads, settle_only=True,
                  settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress, initial_velocities=False,
-                 settle_step_factor=float(step_factor) if step_factor > 1 else 0.0, settle_cycle_limit=max_cycles)
+                 settle_step_factor=float(step_factor) if step_factor > 1 else 0.0, settle_cycle_limit=max_cycles,
+                 damped_settle_fraction=float(damping))
     settle.deck = str(main)
     if settle.status != "completed":
         raise RuntimeError(f"the settle {settle.status}: {settle.stop_reason}")
@@ -251,7 +364,8 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
         result = GravityInitResult(settle, check, checks, not_kept, [], str(out_dir), method, units_name, main_name,
                                    gravinit, supports=supports, problems=problems, moved_blocks=moved_total,
                                    warnings=settle_warnings(settle), speed_limit=speed_limit, check_time=check_time,
-                                   settled_supports=_supports(settle))
+                                   settled_supports=_supports(settle),
+                                   damping=float(damping) if method == "damped" else None)
         _write_report(stage, result)
         result.files = list(stage.files)
     return result
@@ -259,13 +373,13 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
 
 def report_dict(r: GravityInitResult) -> dict:
     s = r.settle
-    weight = s.total_mass * float(np.linalg.norm(s.body_acceleration))
+    weight = supported_weight(s)
     return {
         "main": r.main_name, "gravinit": r.gravinit_name, "method": r.method, "units": r.units,
         "passed": r.passed, "converged": r.converged,
         "settle": {"cycles": s.relaxation_cycles, "pseudo_time": s.relaxation_time, "wall_seconds": s.wall_seconds,
-                   "ramped": s.settle_ramped, "external_work": s.settle_external_work,
-                   "body_acceleration": list(s.body_acceleration), "mass": s.total_mass, "weight": weight,
+                   "ramped": s.settle_ramped, "damping": r.damping, "external_work": s.settle_external_work,
+                   "body_acceleration": list(s.body_acceleration), "mass": s.total_mass, "free_mass": s.free_mass, "weight": weight,
                    "relaxation": {k: np.asarray(v).tolist() for k, v in s.relaxation.items()},
                    "approximations": s.approximations},
         "written": {"elements_with_stress": int(len(s.settled.get("element_id", ()))),
@@ -274,6 +388,8 @@ def report_dict(r: GravityInitResult) -> dict:
         "airbags": list(s.settled.get("airbags", ())),
         "settled_supports": r.settled_supports,
         "settled_support_total": _support_total(r.settled_supports, s),
+        "wheel_loads": wheel_loads(wheel_rows(s), s),
+        "springs": spring_loads(s),
         "not_kept": r.not_kept,
         "warnings": r.warnings,
         "check": None if r.check is None else {
@@ -301,6 +417,37 @@ def _where_the_motion_is(settle: RunResult) -> list[str]:
     return [line]
 
 
+def _titled(title: str | None) -> str:
+    return f" ({title})" if title else ""
+
+
+def _wheel_lines(w: dict, weight: float) -> list[str]:
+    if not w["wheels"]:
+        return []
+    lines = ["", f"wheel loads at the end of the settle (the tire/tyre/wheel parts touching penalty contacts; "
+                 f"{len(w['axles'])} axle(s), front first):"]
+    for k, axle in enumerate(w["axles"], 1):
+        lines.append(f"  axle {k} at {axle['station']:.6g}: {axle['load']:.6g} ({axle['mass']:.6g} in mass units), "
+                     f"parts {', '.join(str(i) for i in axle['wheels'])}")
+    for name, g in w["groups"].items():
+        lines.append(f"  {name}: {g['load']:.6g} ({g['mass']:.6g} in mass units, {g['load'] / weight:.4f} of the weight)")
+    lines.append(f"  all wheels: {w['total']:.6g} = {w['of_weight']:.4f} of the weight")
+    return lines
+
+
+def _spring_lines(parts: list[dict]) -> list[str]:
+    if not parts:
+        return []
+    lines = ["", "discrete springs at the end of the settle (force: tension positive; a set is the springs "
+                 "between the same two nodes, all parts summed):"]
+    for p in parts:
+        sets = np.asarray(p["set_forces"])
+        lines.append(f"  part {p['part']}{_titled(p['title'])}: {p['springs']} spring(s), mean force "
+                     f"{p['mean_force']:.6g}, mean deflection {p['mean_deflection']:.6g}; {len(sets)} set(s), "
+                     f"load {sets.min():.6g} to {sets.max():.6g}")
+    return lines
+
+
 def report_text(r: GravityInitResult) -> str:
     d = report_dict(r)
     s = d["settle"]
@@ -308,9 +455,10 @@ def report_text(r: GravityInitResult) -> str:
         "FAIL: " + ("the settle did not converge; " if not r.converged else "") + \
         ("a check failed or could not run" if (r.problems or not all(c.passed for c in r.checks)) else "")
     lines = [f"rigkit gravity-init {r.main_name} -> {r.gravinit_name}", verdict, "",
-             f"settle ({r.method}): {s['cycles']} cycles, pseudo-time {s['pseudo_time']:.6g}, "
+             f"settle ({r.method}{'' if r.damping is None else f', {r.damping:g} of critical damping'}): {s['cycles']} cycles, pseudo-time {s['pseudo_time']:.6g}, "
              f"{'converged' if r.converged else 'NOT converged'}, {s['wall_seconds']:.1f} s wall",
-             f"mass {s['mass']:.6g}, weight {s['weight']:.6g} (units: {r.units}); work of the loads {s['external_work']:.6g}"]
+             f"mass {s['mass']:.6g}, of it free to move {s['free_mass'] if s['free_mass'] is not None else s['mass']:.6g} "
+             f"(weight {s['weight']:.6g}; units: {r.units}); work of the loads {s['external_work']:.6g}"]
     lines += _where_the_motion_is(r.settle)
     if r.check is not None:
         lines += ["", f"at-rest check: the GravInit deck for {r.check.end_time:.6g} under gravity, initial velocities "
@@ -322,9 +470,10 @@ def report_text(r: GravityInitResult) -> str:
     if r.settled_supports:
         total = _support_total(r.settled_supports, r.settle)
         lines += ["", "support loads at the end of the settle (contact interfaces and rigid walls):"]
-        lines += [f"  {x['kind']} {x['id']}: {x['load']:.6g}" for x in r.settled_supports]
+        lines += [f"  {x['kind']} {x['id']}{_titled(x.get('title'))}: {x['load']:.6g}" for x in r.settled_supports]
         lines.append(f"  along gravity, all together: {total['along_gravity']:.6g} = {total['of_weight']:.4f} of the "
                      "weight (the rest is carried by constraints and springs to fixed nodes, which are not measured)")
+    lines += _wheel_lines(d["wheel_loads"], s["weight"]) + _spring_lines(d["springs"])
     if r.supports:
         lines += ["", "support loads at the end of the check run:"]
         lines += [f"  {x['kind']} {x['id']}: {x['load']:.6g}" for x in r.supports]

@@ -101,6 +101,7 @@ class RunResult:
     outputs: list[str] = field(default_factory=list)  # files written, relative to out_dir
     out_dir: str = ""
     model_mass: float | None = None   # the mass the run moves (elements, point masses, inertias, rigid bodies), before mass scaling
+    free_mass: float | None = None    # of it, what no SPC or MAT_RIGID CON1 holds in x, y and z (what supports carry)
     shooting_nodes_checked: bool = False  # the solver checked every cycle for shooting nodes
     relaxation: dict = field(default_factory=dict)  # the settle's convergence checks: cycle, time, kinetic, ratio arrays
     settle_ramped: bool = False       # body loads were ramped in while settling
@@ -136,13 +137,14 @@ class RunResult:
                           ("id", "time", "normal_force", "fx", "fy", "fz")} for w in d.get("rigid_walls", ())],
             contacts=[dict(c) for c in d.get("contacts", ())],
             contact_forces=[{k: (int(h[k]) if k == "id" else np.asarray(h.get(k, ()), dtype=float)) for k in
-                             ("id", "time", "fx", "fy", "fz", "energy", "impulse_x", "impulse_y", "impulse_z")}
+                             ("id", "time", "fx", "fy", "fz", "energy", "impulse_x", "impulse_y", "impulse_z", "cx", "cy", "cz")}
                             for h in d.get("contact_forces", ())],
             final_node_id=node_id, final_xyz=xyz,
             final_tc=np.asarray(final.get("tc", zeros), dtype=np.int64),
             final_rc=np.asarray(final.get("rc", zeros), dtype=np.int64),
             wall_seconds=float(d.get("wall_seconds", 0.0)), deck=deck, options=dict(options or {}),
             model_mass=float(d["model_mass"]) if "model_mass" in d else None,
+            free_mass=float(d["free_mass"]) if "free_mass" in d else None,
             shooting_nodes_checked=bool(d.get("shooting_nodes_checked", False)),
             relaxation={k: np.asarray(v) for k, v in d.get("relaxation", {}).items()},
             settle_ramped=bool(d.get("settle_ramped", False)),

@@ -128,13 +128,20 @@ void check_spring_masses(Model& model, const RigidBodies* rigid, const std::vect
 // nodes that are not rigid-body slaves (elements, *ELEMENT_MASS,
 // *ELEMENT_INERTIA) plus every rigid body's mass (*PART_INERTIA and CNRB
 // _INERTIA as given).
-double moving_mass(const Model& model, const RigidBodies* rigid, const std::vector<uint32_t>& tied) {
+// With `fixed` (each node's SPC bits), only the mass free to move: nodes
+// whose three translations are fixed and bodies whose CON1 holds them are
+// left out (what the supports of a settled model carry is the weight of the rest).
+double moving_mass(const Model& model, const RigidBodies* rigid, const std::vector<uint32_t>& tied,
+                   const std::vector<uint8_t>* fixed = nullptr) {
+  auto held = [&](size_t i) { return fixed && i < fixed->size() && ((*fixed)[i] & 7) == 7; };
   double total = 0;
   for (size_t i = 0; i < model.nodes.size(); ++i)
-    if (!rigid || !rigid->is_slave()[i]) total += model.nodes.mass[i] - model.nodes.added_mass[i];
-  for (uint32_t r : tied) total -= model.nodes.mass[r];  // a tied node's mass is counted at its master segment's nodes
+    if ((!rigid || !rigid->is_slave()[i]) && !held(i)) total += model.nodes.mass[i] - model.nodes.added_mass[i];
+  for (uint32_t r : tied)
+    if (!held(r)) total -= model.nodes.mass[r];  // a tied node's mass is counted at its master segment's nodes
   if (rigid)
-    for (size_t b = 0; b < rigid->size(); ++b) total += rigid->body(b).mass;
+    for (size_t b = 0; b < rigid->size(); ++b)
+      if (!fixed || !rigid->translation_fixed(b)) total += rigid->body(b).mass;
   return total;
 }
 
@@ -214,7 +221,9 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   // Contacts and ties (ties move their slaves' masses to the master nodes).
   std::unique_ptr<Contacts> contacts =
       Contacts::build(deck, model, sets, rigid_body, constraints.prescribed_nodes(), opt.skip_contact, result.approximations);
-  result.model_mass = moving_mass(model, couplings.rigid, contacts ? contacts->driven_nodes() : std::vector<uint32_t>{});
+  const std::vector<uint32_t> tied_nodes = contacts ? contacts->driven_nodes() : std::vector<uint32_t>{};
+  result.model_mass = moving_mass(model, couplings.rigid, tied_nodes);
+  result.free_mass = moving_mass(model, couplings.rigid, tied_nodes, &constraints.fixed_dofs());
   Joints joints = Joints::build(deck, model.resolved);
   if (joints.size() > 0) {
     // A slave node moves with its body: the joint spring sees the body's mass
@@ -482,7 +491,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       result.approximations.push_back(fmt::format("part {}: {}", p.id, p.formulation));
   }
   recorder.move_into(result);
-  if (contacts) result.contacts = contacts->summaries();
+  if (contacts) result.contacts = contacts->summaries(model);
   if (opt.capture_state && !opt.settle_only) result.settled = capture_settled_state(model, airbags, contacts != nullptr);
   result.final_node_id = model.resolved.nodes.id;
   result.final_xyz = model.nodes.x;

@@ -38,10 +38,15 @@ void capture_points(const Model& model, const ElementBlock& block, ElementState:
   }
 }
 
-void capture_springs(const DiscreteBlock& block, SettledState& out) {
+void capture_springs(const Model& model, const DiscreteBlock& block, SettledState& out) {
   size_t lost = 0;
   std::string example;
+  const uint32_t* conn = block.connectivity();
+  const std::vector<int64_t>& node_id = model.resolved.nodes.id;
+  size_t i = 0;
   for (const DiscreteBlock::Restart& r : block.restart_state()) {
+    out.springs.push_back({r.element_id, block.part_id(), node_id[conn[2 * i]], node_id[conn[2 * i + 1]], r.force, r.offset});
+    ++i;
     out.edits.push_back({r.keyword.file, r.keyword.keyword, r.first_card, "offset", r.offset,
                          fmt::format("discrete element {}: OFFSET = its settled deflection (force {:.6g})", r.element_id,
                                      r.force)});
@@ -83,7 +88,7 @@ SettledState capture_settled_state(const Model& model, const Airbags& airbags, b
     const ModelPart& part = model.parts[size_t(model.block_part[b])];
     if (part.rigid || block.size() == 0) continue;
     if (const auto* springs = dynamic_cast<const DiscreteBlock*>(&block)) {
-      capture_springs(*springs, out);
+      capture_springs(model, *springs, out);
       continue;
     }
     const ResolvedPart* rp = model.resolved.part(part.id);

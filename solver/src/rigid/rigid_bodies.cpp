@@ -206,6 +206,7 @@ RigidBodies RigidBodies::build(const Deck& deck, const ResolvedModel& model, con
 size_t RigidBodies::size() const { return impl_->bodies.size(); }
 const std::vector<uint8_t>& RigidBodies::is_slave() const { return impl_->slave; }
 const RigidBodyState& RigidBodies::body(size_t i) const { return impl_->bodies.at(i).state; }
+bool RigidBodies::translation_fixed(size_t i) const { return impl_->bodies.at(i).locked.translation == 7; }
 
 void RigidBodies::initialise(NodalArrays& nodes) {
   impl_->dt_prev = 0;  // the velocities given are v^0: the next kick is a half step

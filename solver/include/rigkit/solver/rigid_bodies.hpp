@@ -63,6 +63,7 @@ class RigidBodies {
   double set_velocity(NodalArrays& nodes, size_t i, int axis, double v);
   double kinetic_energy() const;  // translational + rotational
   const RigidBodyState& body(size_t i) const;
+  bool translation_fixed(size_t i) const;  // MAT_RIGID's CON1 holds x, y and z
 
   RigidBodies();
   RigidBodies(RigidBodies&&) noexcept;

@@ -73,6 +73,14 @@ struct ElementState {
   std::vector<double> stress, plastic_strain, zeta;
 };
 
+// A discrete spring at the end of the settle: the load it carries (tension
+// positive) and its deflection, with its nodes so that springs in parallel
+// (an air spring's Maxwell and quasi-static branches) can be summed.
+struct SpringState {
+  int64_t element_id = 0, part_id = 0, node1 = 0, node2 = 0;
+  double force = 0, deflection = 0;
+};
+
 struct AirbagState {
   int64_t id = 0;
   double pressure = 0, volume = 0, initial_volume = 0;
@@ -85,6 +93,7 @@ struct SettledState {
   std::vector<ElementState> elements;
   std::vector<FieldEdit> edits;
   std::vector<AirbagState> airbags;
+  std::vector<SpringState> springs;
   std::vector<std::string> not_kept;
 };
 
@@ -135,6 +144,17 @@ struct ContactForceHistory {
   // it acts over): what a sampled force history cannot give when the force
   // rings between samples.
   std::vector<double> impulse_x, impulse_y, impulse_z;
+  // Where the force acts (force-weighted mean of the touching slave nodes;
+  // NaN when nothing touches, and for ties and transducers).
+  std::vector<double> cx, cy, cz;
+};
+
+// The force a penalty contact's master side exerts on one part of its slave
+// side at the end of the run, and where it acts (force-weighted mean of the
+// touching nodes): a tyre's load and its contact patch.
+struct ContactPartLoad {
+  int64_t part_id = 0;
+  double force[3] = {0, 0, 0}, at[3] = {0, 0, 0};
 };
 
 // What one contact interface did over the run.
@@ -156,6 +176,7 @@ struct ContactSummary {
   double search_seconds = 0;         // of which in the broad phase (bucket sorts)
   int64_t edges = 0, beams = 0;      // _GENERAL: capsules checked edge to edge (beams and free shell edges), of which beams
   int64_t initial_edge_overlaps = 0; // _GENERAL: edge pairs overlapping at the start (tracked)
+  std::vector<ContactPartLoad> part_loads;  // penalty contacts: by slave part, at the end of the run
 };
 
 struct PartSummary {
@@ -195,6 +216,7 @@ struct RunResult {
   // masses (elements, *ELEMENT_MASS, *ELEMENT_INERTIA) plus every rigid
   // body's (with *PART_INERTIA / CNRB _INERTIA as given).
   double model_mass = 0;
+  double free_mass = 0;  // of it, what no SPC or MAT_RIGID CON1 holds in all three translations
   // True when every cycle checked for shooting nodes (the check needs a
   // material wave speed, so decks of point masses and rigid bodies have none).
   bool shooting_nodes_checked = false;
