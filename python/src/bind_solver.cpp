@@ -259,7 +259,7 @@ py::dict settled_dict(const solver::SettledState& s) {
 
 py::dict relaxation_dict(const solver::RunResult& r) {
   std::vector<int64_t> cycle, leading_part;
-  std::vector<double> time, kinetic, ratio, leading_share;
+  std::vector<double> time, kinetic, ratio, leading_share, residual;
   for (const solver::RelaxationSample& x : r.relaxation) {
     cycle.push_back(x.cycle);
     time.push_back(x.time);
@@ -267,6 +267,7 @@ py::dict relaxation_dict(const solver::RunResult& r) {
     ratio.push_back(x.ratio);
     leading_part.push_back(x.leading_part);
     leading_share.push_back(x.leading_share);
+    residual.push_back(x.residual);
   }
   py::dict d;
   d["cycle"] = to_numpy(cycle);
@@ -275,6 +276,7 @@ py::dict relaxation_dict(const solver::RunResult& r) {
   d["ratio"] = to_numpy(ratio);
   d["leading_part"] = to_numpy(leading_part);
   d["leading_share"] = to_numpy(leading_share);
+  d["residual"] = to_numpy(residual);
   return d;
 }
 
@@ -298,6 +300,7 @@ py::dict result_dict(const Deck& deck, const solver::RunResult& r) {
   d["relaxation_cycles"] = r.relaxation_cycles;
   d["model_mass"] = r.model_mass;
   d["free_mass"] = r.free_mass;
+  d["settle_frequency"] = r.settle_frequency;
   d["shooting_nodes_checked"] = r.shooting_nodes_checked;
   d["part_ids"] = to_numpy(r.part_ids);
   py::list parts;
@@ -411,7 +414,7 @@ void bind_solver(py::module_& m) {
       [](const Deck& deck, double end_time, int threads, bool skip_contact, const std::string& settle,
          double damped_settle_fraction, double history_interval, std::vector<int64_t> history_nodes,
          py::object progress, bool settle_only, double settle_ramp, bool capture_state, bool initial_velocities,
-         double settle_step_factor, int64_t settle_cycle_limit) {
+         double settle_step_factor, int64_t settle_cycle_limit, double settle_force_tolerance) {
         solver::RunOptions o = run_options(end_time, threads, skip_contact, settle, damped_settle_fraction,
                                            history_interval, std::move(history_nodes));
         o.settle_only = settle_only;
@@ -419,6 +422,8 @@ void bind_solver(py::module_& m) {
         o.settle_step_factor = settle_step_factor;
         if (settle_cycle_limit <= 0) throw py::value_error("settle_cycle_limit must be positive");
         o.settle_cycle_limit = settle_cycle_limit;
+        if (!(settle_force_tolerance >= 0)) throw py::value_error("settle_force_tolerance must not be negative");
+        o.settle_force_tolerance = settle_force_tolerance;
         o.capture_state = capture_state;
         o.initial_velocities = initial_velocities;
         // The first Python error raised while the solver runs; it ends the run.
@@ -455,7 +460,7 @@ void bind_solver(py::module_& m) {
       py::arg("history_nodes") = std::vector<int64_t>{}, py::arg("progress") = py::none(),
       py::arg("settle_only") = false, py::arg("settle_ramp") = 0.0, py::arg("capture_state") = false,
       py::arg("initial_velocities") = true, py::arg("settle_step_factor") = 0.0,
-      py::arg("settle_cycle_limit") = int64_t(2'000'000),
+      py::arg("settle_cycle_limit") = int64_t(2'000'000), py::arg("settle_force_tolerance") = 0.0,
       "Run a deck with the explicit solver (GIL released). progress(dict) is called every few hundred cycles; "
       "returning a false value other than None stops the run (status 'stopped'), raising stops it and "
       "re-raises. Unsupported keywords "

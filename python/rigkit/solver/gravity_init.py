@@ -32,6 +32,12 @@ from rigkit.solver.result import RunResult
 
 METHODS = ("dr", "damped")
 DEFAULT_RAMP_CYCLES = 5000
+# A settle is static when, besides DRTOL's kinetic-energy test, the
+# out-of-balance force is below this fraction of the weight (L2 norms over
+# the free nodes and bodies): an overdamped settle creeps with almost no
+# kinetic energy, and on the 45-ft vehicle DRTOL alone passed 2 mm into a
+# 20-mm air-spring sag.
+FORCE_TOLERANCE = 1e-3
 # The damped settle's damping, as a fraction of critical for the lowest
 # frequency the solver estimates. Mass-proportional damping slows every
 # mode to a decay rate of fraction x omega_1, so a settle is fastest near
@@ -310,7 +316,7 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
     settle = run(deck, settle="deck" if method == "dr" else "damped", threads=threads, settle_only=True,
                  settle_ramp=-float(ramp_cycles), capture_state=True, progress=progress, initial_velocities=False,
                  settle_step_factor=float(step_factor) if step_factor > 1 else 0.0, settle_cycle_limit=max_cycles,
-                 damped_settle_fraction=float(damping))
+                 damped_settle_fraction=float(damping), settle_force_tolerance=FORCE_TOLERANCE)
     settle.deck = str(main)
     if settle.status != "completed":
         raise RuntimeError(f"the settle {settle.status}: {settle.stop_reason}")

@@ -101,6 +101,7 @@ class RunResult:
     outputs: list[str] = field(default_factory=list)  # files written, relative to out_dir
     out_dir: str = ""
     model_mass: float | None = None   # the mass the run moves (elements, point masses, inertias, rigid bodies), before mass scaling
+    settle_frequency: float = 0.0     # the settle's last estimate of the lowest frequency (rad per deck time unit)
     free_mass: float | None = None    # of it, what no SPC or MAT_RIGID CON1 holds in x, y and z (what supports carry)
     shooting_nodes_checked: bool = False  # the solver checked every cycle for shooting nodes
     relaxation: dict = field(default_factory=dict)  # the settle's convergence checks: cycle, time, kinetic, ratio arrays
@@ -145,6 +146,7 @@ class RunResult:
             wall_seconds=float(d.get("wall_seconds", 0.0)), deck=deck, options=dict(options or {}),
             model_mass=float(d["model_mass"]) if "model_mass" in d else None,
             free_mass=float(d["free_mass"]) if "free_mass" in d else None,
+            settle_frequency=float(d.get("settle_frequency", 0.0)),
             shooting_nodes_checked=bool(d.get("shooting_nodes_checked", False)),
             relaxation={k: np.asarray(v) for k, v in d.get("relaxation", {}).items()},
             settle_ramped=bool(d.get("settle_ramped", False)),

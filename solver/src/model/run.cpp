@@ -358,6 +358,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     const int64_t limit = opt.settle_cycle_limit;  // cycles: a relaxation that has not converged by then stops
     while (ok) {
       co.damping = damped ? 2 * opt.damped_settle_fraction * sim.frequency_estimate() : 0;
+      co.measure_residual = (sim.cycles() + 1) % controls.nrcyck == 0;
       if (!sim.cycle(co)) {
         ok = false;
         fail("dynamic relaxation: " + sim.failure());
@@ -381,6 +382,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       const double ratio = peak > 0 ? window / peak : 0;
       if (sim.cycles() % controls.nrcyck == 0) {
         RelaxationSample sample{sim.cycles(), sim.time(), window, ratio};
+        sample.residual = sim.residual_ratio();
         // Where the motion is: the part with the most kinetic energy.
         const std::vector<double>& pk = sim.energies().part_kinetic;
         if (const auto most = std::max_element(pk.begin(), pk.end()); most != pk.end() && sim.energies().kinetic > 0) {
@@ -392,7 +394,10 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
         const double period = std::min(omega > 0 ? 2 * std::numbers::pi / omega : 0.0, 0.25 * sim.time());
         if (sim.time() - window_start >= period) {
           // Not before a ramp is complete: the loads are still changing.
-          if (peak > 0 && ratio < controls.drtol && sim.time() >= ramp_time) {
+          // With a force tolerance the out-of-balance force must be small
+          // too: an overdamped settle creeps with almost no kinetic energy.
+          const bool balanced = opt.settle_force_tolerance <= 0 || sample.residual <= opt.settle_force_tolerance;
+          if (peak > 0 && ratio < controls.drtol && balanced && sim.time() >= ramp_time) {
             result.relaxation_converged = true;
             break;
           }
@@ -417,8 +422,18 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     if (opt.capture_state && opt.settle_only) result.settled = capture_settled_state(model, airbags, contacts != nullptr);
     if (!result.relaxation_converged && ok)
       result.approximations.push_back(fmt::format(
-          "dynamic relaxation did not converge below DRTOL {} (stopped at pseudo-time {:.6g} after {} cycles)",
-          controls.drtol, sim.time(), sim.cycles()));
+          "dynamic relaxation did not converge below DRTOL {}{} (stopped at pseudo-time {:.6g} after {} cycles)",
+          controls.drtol,
+          opt.settle_force_tolerance > 0 ? fmt::format(" with the out-of-balance force below {} of the body loads",
+                                                       opt.settle_force_tolerance)
+                                         : std::string(),
+          sim.time(), sim.cycles()));
+    result.settle_frequency = sim.frequency_estimate();
+    if (damped)
+      result.approximations.push_back(fmt::format(
+          "damped settle: the lowest frequency estimated at the end was {:.4g} Hz (in the deck's time unit), so the "
+          "damping coefficient was {:.4g}",
+          sim.frequency_estimate() / (2 * std::numbers::pi), 2 * opt.damped_settle_fraction * sim.frequency_estimate()));
     // The transient starts at time 0 from the relaxed shape and stresses,
     // at rest apart from the deck's initial velocities.
     model.nodes.v = initial_v;

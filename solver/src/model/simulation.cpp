@@ -100,6 +100,47 @@ bool Simulation::element_forces() {
   return true;
 }
 
+// The out-of-balance force, from the velocity change every force and
+// constraint made this cycle: undoing the damping and the velocity factor
+// of v1 = f ((1 - c dt/2) v0 + a dt) / (1 + c dt/2) gives F = m a, what the
+// supports, walls and ties have not balanced. An overdamped settle creeps
+// with little kinetic energy; this is what says it is not yet static
+// (Underwood's dynamic-relaxation criterion). Left out: nodes whose inertia
+// another carries (rigid-body slaves: their body counts; tied nodes), and
+// what is held in all three translations (SPC, CON1: the road). The
+// reference is the weight of the same nodes and bodies under the body
+// loads' acceleration.
+double Simulation::out_of_balance(const CycleOptions& o, double dt_avg, const double* body_acc,
+                                  const std::vector<double>& body_v0) const {
+  const NodalArrays& na = m_.nodes;
+  const double h = 0.5 * o.damping * dt_avg, f = o.velocity_factor > 0 ? o.velocity_factor : 1.0;
+  const double g = std::sqrt(body_acc[0] * body_acc[0] + body_acc[1] * body_acc[1] + body_acc[2] * body_acc[2]);
+  auto force = [&](double m, double v0, double v1) { return m * ((v1 / f) * (1 + h) - (1 - h) * v0) / dt_avg; };
+  const std::vector<uint8_t>& fixed = constraints_.fixed_dofs();
+  double r2 = 0, w2 = 0;
+  for (size_t i = 0; i < na.size(); ++i) {
+    if (slave_[i] || driven_[i] || (i < fixed.size() && (fixed[i] & 7) == 7)) continue;
+    const double m = na.mass[i];
+    for (int d = 0; d < 3; ++d) {
+      const double r = force(m, v_old_[3 * i + size_t(d)], na.v[3 * i + size_t(d)]);
+      r2 += r * r;
+    }
+    const double w = (m - na.added_mass[i]) * g;
+    w2 += w * w;
+  }
+  if (couplings_.rigid)
+    for (size_t b = 0; b < couplings_.rigid->size() && 3 * b + 2 < body_v0.size(); ++b) {
+      if (couplings_.rigid->translation_fixed(b)) continue;
+      const RigidBodyState& s = couplings_.rigid->body(b);
+      for (int d = 0; d < 3; ++d) {
+        const double r = force(s.mass, body_v0[3 * b + size_t(d)], s.v[d]);
+        r2 += r * r;
+      }
+      w2 += (s.mass * g) * (s.mass * g);
+    }
+  return w2 > 0 ? std::sqrt(r2 / w2) : 0.0;
+}
+
 bool Simulation::cycle(const CycleOptions& o) {
   NodalArrays& na = m_.nodes;
   const size_t n = na.size();
@@ -197,9 +238,13 @@ bool Simulation::cycle(const CycleOptions& o) {
                                                     : "a force acts on a node without mass");
     return false;
   }
+  double acc[3] = {0, 0, 0};
+  loads_.body_acceleration(o.phase, t_, acc);
+  std::vector<double> body_v0;
+  if (couplings_.rigid && o.measure_residual)
+    for (size_t b = 0; b < couplings_.rigid->size(); ++b)
+      body_v0.insert(body_v0.end(), couplings_.rigid->body(b).v, couplings_.rigid->body(b).v + 3);
   if (couplings_.rigid) {
-    double acc[3];
-    loads_.body_acceleration(o.phase, t_, acc);
     RigidStepDamping damping{c, o.velocity_factor, 0};
     e_.external_work += couplings_.rigid->update(na, dt_next_, acc, &damping);
     e_.damping += damping.work;
@@ -223,6 +268,7 @@ bool Simulation::cycle(const CycleOptions& o) {
     }
     e_.damping += damping_work;
   }
+  if (o.measure_residual) residual_ratio_ = out_of_balance(o, dt_avg, acc, body_v0);
   // Shooting nodes, on the velocities the nodes will actually move with;
   // the fastest node's speed for the at-rest checks.
   {

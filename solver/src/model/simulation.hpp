@@ -50,6 +50,7 @@ struct CycleOptions {
   double velocity_factor = 1;     // DRFCTR in dynamic relaxation
   double damping = 0;             // mass-proportional damping coefficient c (force = -c m v)
   bool estimate_frequency = false;  // keep a Rayleigh-quotient estimate of the lowest frequency
+  bool measure_residual = false;    // measure the out-of-balance force this cycle (residual_ratio())
 };
 
 class Simulation {
@@ -73,6 +74,9 @@ class Simulation {
   // relaxation's "distortional" kinetic energy, approximated this way).
   double distortional_kinetic() const { return distortional_; }
   double frequency_estimate() const { return omega_estimate_; }
+  // The out-of-balance force of the last cycle that measured it, as a
+  // fraction of the body loads' (L2 norms over the free nodes and bodies).
+  double residual_ratio() const { return residual_ratio_; }
   const std::string& failure() const { return failure_; }
   double smallest_dt() const { return smallest_dt_; }
   // The largest nodal speed any cycle has had since the phase began.
@@ -92,6 +96,8 @@ class Simulation {
 
  private:
   bool element_forces();
+  double out_of_balance(const CycleOptions& o, double dt_avg, const double* body_acc,
+                        const std::vector<double>& body_v0) const;
   std::string where_node(uint32_t row) const;
 
   Model& m_;
@@ -115,7 +121,7 @@ class Simulation {
   double t_ = 0, dt_prev_ = 0, dt_next_ = 0, smallest_dt_ = 0;
   int64_t cycles_ = 0;
   Energies e_;
-  double distortional_ = 0, omega_estimate_ = 0;
+  double distortional_ = 0, omega_estimate_ = 0, residual_ratio_ = 0;
   bool in_state_ = false;  // inside on_state: slaves are a step ahead of the other nodes
   TimeStep::Result step_;
   std::string failure_;

@@ -48,6 +48,9 @@ struct RunOptions {
   // gravity loads the physical mass.
   double settle_step_factor = 0;
   int64_t settle_cycle_limit = 2'000'000;  // a settle that has not converged by then stops (not converged)
+  // > 0: a settle converges only when, besides DRTOL, the out-of-balance
+  // force is below this fraction of the body loads (gravity-init's static check).
+  double settle_force_tolerance = 0;
 };
 
 // One record field a restart deck changes: the record whose first card is
@@ -101,6 +104,7 @@ struct SettledState {
 struct RelaxationSample {
   int64_t cycle = 0;
   double time = 0, kinetic = 0, ratio = 0;  // kinetic: the measure's window maximum; ratio to its peak
+  double residual = 0;                      // out-of-balance force / body loads (L2) at the check
   int64_t leading_part = 0;                 // the part with the most kinetic energy at the check (0: none)
   double leading_share = 0;                 // its share of the model's kinetic energy then
 };
@@ -216,7 +220,8 @@ struct RunResult {
   // masses (elements, *ELEMENT_MASS, *ELEMENT_INERTIA) plus every rigid
   // body's (with *PART_INERTIA / CNRB _INERTIA as given).
   double model_mass = 0;
-  double free_mass = 0;  // of it, what no SPC or MAT_RIGID CON1 holds in all three translations
+  double free_mass = 0;
+  double settle_frequency = 0;  // the settle's last Rayleigh estimate of the lowest frequency (rad per time unit)  // of it, what no SPC or MAT_RIGID CON1 holds in all three translations
   // True when every cycle checked for shooting nodes (the check needs a
   // material wave speed, so decks of point masses and rigid bodies have none).
   bool shooting_nodes_checked = false;
