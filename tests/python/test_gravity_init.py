@@ -260,16 +260,21 @@ def test_mass_scaled_settle_reaches_the_same_state(strip, tmp_path):
 
 
 def test_damped_settle_of_a_viscous_hourglass_strip_does_not_pass_as_converged(tmp_path):
-    # With IHQ 1 the strip's hourglass modes creep under its weight: the
-    # damped settle's kinetic energy stays above DRTOL 1e-6 of its peak. It
-    # once "converged" in a window at a turning point of its 70-NRCYCK
-    # swing, 3 % off the sag; now the window spans a period, the settle
-    # reports it did not converge (DRTERM 3 s), and the report warns. With
-    # IHQ 4 it converges within 1 % of the sag.
+    # With IHQ 1 the strip's hourglass modes creep under its weight. Damped
+    # lightly (0.05 of critical, rigkit run's), the kinetic energy stays
+    # above DRTOL 1e-6 of its peak. It once "converged" in a window at a
+    # turning point of its 70-NRCYCK swing, 3 % off the sag; now the window
+    # spans a period, the settle reports it did not converge (DRTERM 3 s),
+    # and the report warns. At the default, near critical, the creep is
+    # slow enough to converge within 1 % of the sag (measured 0.6 % over),
+    # still with the warning; with IHQ 4 it converges within 1 % too.
     (tmp_path / "strip.k").write_text(cantilever().replace("250, 1.0e-6, 0.995", "250, 1.0e-6, 0.995, 3.0"))
-    g = gravity_init(tmp_path / "strip.k", tmp_path / "out", method="damped")
+    g = gravity_init(tmp_path / "strip.k", tmp_path / "out", method="damped", damping=0.05)
     assert not g.converged and not g.passed
     assert any("viscous hourglass" in w for w in g.warnings)
+    g = gravity_init(tmp_path / "strip.k", tmp_path / "out_default", method="damped")
+    assert g.converged and any("viscous hourglass" in w for w in g.warnings)
+    assert -z_of(g.settle, TIP) == pytest.approx(SAG_TIP, rel=0.01)
     stiff = cantilever().replace("*CONTROL_TERMINATION", "*CONTROL_HOURGLASS\n4, 0.1\n*CONTROL_TERMINATION")
     (tmp_path / "stiff.k").write_text(stiff)
     g = gravity_init(tmp_path / "stiff.k", tmp_path / "out4", method="damped")

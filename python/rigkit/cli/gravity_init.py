@@ -44,7 +44,8 @@ def register(sub) -> None:
                         "the files are still written and the exit code is 3")
     p.add_argument("--damping", type=float, default=None,
                    help="damped settling's mass-proportional damping as a fraction of critical for the lowest "
-                        "frequency estimated (default 1: critical, the fastest decay of the slowest mode)")
+                        "frequency estimated (default 0.5: the estimate runs above the lowest frequency while the load "
+                        "ramps in, so this is near critical, the fastest decay of the slowest mode)")
     p.add_argument("--check-time", type=float,
                    help="length of the at-rest check run in deck time units (default 50 ms)")
     p.add_argument("--speed-limit", type=float,

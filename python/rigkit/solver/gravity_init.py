@@ -39,11 +39,13 @@ DEFAULT_RAMP_CYCLES = 5000
 # 20-mm air-spring sag.
 FORCE_TOLERANCE = 1e-3
 # The damped settle's damping, as a fraction of critical for the lowest
-# frequency the solver estimates. Mass-proportional damping slows every
-# mode to a decay rate of fraction x omega_1, so a settle is fastest near
-# critical; rigkit run's 0.05 (a transient's light damping) needs some 20
-# times as many cycles.
-DEFAULT_DAMPING = 1.0
+# frequency the solver estimates. Mass-proportional damping slows the
+# slowest mode to a decay rate of fraction x omega_1 below critical and
+# omega_1 / (2 fraction) above it, so a settle is fastest near critical.
+# The estimate runs above omega_1 while the load ramps in, so nominal 0.5
+# (measured: a mass on a spring as fast as at 1, the cantilever strip 2.4
+# times faster than at 0.05, 5 times faster than at 0.7).
+DEFAULT_DAMPING = 0.5
 DEFAULT_CHECK_TIME_S = 0.05     # 50 ms, the at-rest check
 SPEED_LIMIT_MM_S = 5.0          # largest nodal speed at rest
 KINETIC_FRACTION = 1e-3         # of the settling work
@@ -280,8 +282,9 @@ def settle_warnings(settle: RunResult) -> list[str]:
         return []
     shown = ", ".join(str(i) for i in viscous[:10]) + (f" and {len(viscous) - 10} more" if len(viscous) > 10 else "")
     return [f"{'part' if len(viscous) == 1 else 'parts'} {shown}: viscous hourglass control (IHQ 1-3) does not resist a sustained load, so their hourglass "
-            "modes creep while settling. On the cantilever test a damped settle crept past its static sag and did "
-            "not converge. The stiffness forms (IHQ 4-6) hold."]
+            "modes creep while settling. On the cantilever test a settle damped at 0.05 of critical crept past its "
+            "static sag and did not converge; near critical it converged 0.6 % past it. The stiffness forms "
+            "(IHQ 4-6) hold."]
 
 
 def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cycles: int = DEFAULT_RAMP_CYCLES,
