@@ -27,3 +27,12 @@ def block_on_springs(sidr: int, controls: list[str]) -> str:
     lines += ["*PART", "springs", "2, 2, 2", "*SECTION_DISCRETE", "2, 0", "0.0, 0.0", "*MAT_SPRING_ELASTIC",
               f"2, {SPRING_K}", "*SET_NODE_LIST", "20", "11, 12, 13, 14", "*BOUNDARY_SPC_SET", "20, 0, 1, 1, 1, 1, 1, 1"]
     return "\n".join(lines + gravity_cards(sidr) + controls + ["*END"]) + "\n"
+
+
+def gravity_initialised(tmp_path_factory, name: str, deck: str, **options):
+    """gravity-init of `deck` written as <name>.k in a new folder (module fixtures share it)."""
+    from rigkit.solver.gravity_init import gravity_init
+
+    root = tmp_path_factory.mktemp(name)
+    (root / f"{name}.k").write_text(deck)
+    return gravity_init(root / f"{name}.k", root / "out", **options)

@@ -59,16 +59,12 @@ def z_of(result, node: int) -> float:
 
 @pytest.fixture(scope="module")
 def block(tmp_path_factory):
-    root = tmp_path_factory.mktemp("block")
-    (root / "main.k").write_text(block_on_springs())
-    return gravity_init(root / "main.k", root / "out", check_time=0.2)
+    return settle_decks.gravity_initialised(tmp_path_factory, "block", block_on_springs(), check_time=0.2)
 
 
 @pytest.fixture(scope="module")
 def strip(tmp_path_factory):
-    root = tmp_path_factory.mktemp("strip")
-    (root / "strip.k").write_text(cantilever())
-    return gravity_init(root / "strip.k", root / "out")
+    return settle_decks.gravity_initialised(tmp_path_factory, "strip", cantilever())
 
 
 def test_block_settles_at_its_static_sag(block):

@@ -49,9 +49,7 @@ def blocks_on_a_plate() -> str:
 
 @pytest.fixture(scope="module")
 def plate(tmp_path_factory):
-    root = tmp_path_factory.mktemp("plate")
-    (root / "plate.k").write_text(blocks_on_a_plate())
-    return gravity_init(root / "plate.k", root / "out")
+    return settle_decks.gravity_initialised(tmp_path_factory, "plate", blocks_on_a_plate())
 
 
 def test_each_wheel_carries_its_weight_where_it_stands(plate):
