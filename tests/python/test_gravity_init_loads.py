@@ -4,6 +4,7 @@ springs' forces and deflections summed over springs in parallel. Decks in
 SI units (kg, m, s); statics by hand in each test."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -12,7 +13,7 @@ import pytest
 
 import rigkit.solver
 import settle_decks
-from rigkit.solver.gravity_init import gravity_init, report_dict, spring_loads, wheel_loads
+from rigkit.solver.gravity_init import against_statics, gravity_init, report_dict, spring_loads, wheel_loads
 
 pytestmark = pytest.mark.skipif(not rigkit.solver.available(), reason="this build has no solver")
 
@@ -129,3 +130,20 @@ def test_springs_in_parallel_are_one_set(tmp_path):
         assert abs(p["mean_deflection"]) == pytest.approx(settle_decks.BLOCK_SAG, rel=0.005)
         assert np.asarray(p["set_forces"]) == pytest.approx(np.full(4, -weight / 4), rel=0.005)
     assert "4 set(s)" in (tmp_path / "out" / "settle.txt").read_text()
+
+
+def test_axle_groups_are_set_beside_build_trailers_statics(tmp_path):
+    # vehicle.json (build-trailer's) gives the static groups in kg; a
+    # t-mm-s deck's groups in tonnes are converted (x 1000) and compared.
+    statics = tmp_path / "vehicle.json"
+    statics.write_text(json.dumps({"axle_loads_kg": {"M1": 4000.0, "M2+M3": 16000.0, "M4+M5": 16000.0}}))
+    groups = {"M1": {"load": 0.0, "mass": 4.2}, "M2+M3": {"load": 0.0, "mass": 16.0},
+              "M4+M5": {"load": 0.0, "mass": 15.2}}
+    c = against_statics(groups, statics, "mm, s")
+    assert {k: v["settled_kg"] for k, v in c["groups"].items()} == pytest.approx(
+        {"M1": 4200.0, "M2+M3": 16000.0, "M4+M5": 15200.0}, rel=1e-12)
+    assert {k: v["difference"] for k, v in c["groups"].items()} == pytest.approx(
+        {"M1": 0.05, "M2+M3": 0.0, "M4+M5": -0.05}, abs=1e-12)
+    # A mass unit it cannot be sure of is said, not guessed; no file, nothing.
+    assert "not compared" in against_statics(groups, statics, "in, s")["note"]
+    assert against_statics(groups, tmp_path / "missing.json", "mm, s") is None

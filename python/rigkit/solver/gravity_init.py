@@ -223,6 +223,31 @@ def wheel_loads(wheels: list[dict], settle: RunResult) -> dict:
             "of_weight": total / weight if weight > 0 else 0.0, "direction": axis.tolist()}
 
 
+STATICS_FILE = "vehicle.json"  # build-trailer's, beside its main file: masses and static axle loads in kg
+# kg in one mass unit of the unit systems whose mass unit is certain
+# (t-mm-s, kg-m-s); unit_system()'s names.
+_KG_PER_MASS_UNIT = {"mm, s": 1000.0, "m, s (or mm, ms)": 1.0}
+
+
+def against_statics(groups: dict, statics: Path, units: str) -> dict | None:
+    """The axle groups beside build-trailer's rigid-body statics
+    (vehicle.json "axle_loads_kg"): kg each and the difference; None
+    without the file, or with no M1, M2+M3, M4+M5 to compare."""
+    if not groups or not statics.is_file():
+        return None
+    loads = json.loads(statics.read_text()).get("axle_loads_kg", {})
+    kg = _KG_PER_MASS_UNIT.get(units)
+    if kg is None:
+        return {"file": statics.name, "groups": {}, "note": f"not compared: the deck's mass unit in {units} is not known"}
+    rows = {}
+    for name, g in groups.items():
+        if name in loads and loads[name] > 0:
+            settled = g["mass"] * kg
+            rows[name] = {"settled_kg": settled, "statics_kg": float(loads[name]),
+                          "difference": settled / float(loads[name]) - 1.0}
+    return {"file": statics.name, "groups": rows}
+
+
 def spring_loads(settle: RunResult) -> list[dict]:
     """Per discrete-spring part: how many springs, their mean settled force
     (tension positive) and deflection; and its spring sets, the springs
@@ -383,6 +408,11 @@ def gravity_init(main, out_dir, method: str = "dr", threads: int = 0, *, ramp_cy
 def report_dict(r: GravityInitResult) -> dict:
     s = r.settle
     weight = supported_weight(s)
+    wheels = wheel_loads(wheel_rows(s), s)
+    if s.deck:
+        compared = against_statics(wheels["groups"], Path(s.deck).parent / STATICS_FILE, r.units)
+        if compared is not None:
+            wheels["statics"] = compared
     return {
         "main": r.main_name, "gravinit": r.gravinit_name, "method": r.method, "units": r.units,
         "passed": r.passed, "converged": r.converged,
@@ -397,7 +427,7 @@ def report_dict(r: GravityInitResult) -> dict:
         "airbags": list(s.settled.get("airbags", ())),
         "settled_supports": r.settled_supports,
         "settled_support_total": _support_total(r.settled_supports, s),
-        "wheel_loads": wheel_loads(wheel_rows(s), s),
+        "wheel_loads": wheels,
         "springs": spring_loads(s),
         "not_kept": r.not_kept,
         "warnings": r.warnings,
@@ -438,8 +468,16 @@ def _wheel_lines(w: dict, weight: float) -> list[str]:
     for k, axle in enumerate(w["axles"], 1):
         lines.append(f"  axle {k} at {axle['station']:.6g}: {axle['load']:.6g} ({axle['mass']:.6g} in mass units), "
                      f"parts {', '.join(str(i) for i in axle['wheels'])}")
+    statics = w.get("statics", {})
     for name, g in w["groups"].items():
-        lines.append(f"  {name}: {g['load']:.6g} ({g['mass']:.6g} in mass units, {g['load'] / weight:.4f} of the weight)")
+        line = f"  {name}: {g['load']:.6g} ({g['mass']:.6g} in mass units, {g['load'] / weight:.4f} of the weight)"
+        if name in statics.get("groups", {}):
+            c = statics["groups"][name]
+            line += (f"; {c['settled_kg']:,.0f} kg against {c['statics_kg']:,.0f} kg by build-trailer's statics "
+                     f"({c['difference']:+.1%})")
+        lines.append(line)
+    if statics.get("note"):
+        lines.append(f"  {statics['file']}: {statics['note']}")
     lines.append(f"  all wheels: {w['total']:.6g} = {w['of_weight']:.4f} of the weight")
     return lines
 

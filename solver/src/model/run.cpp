@@ -249,9 +249,14 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   if (!thermal.empty()) {
     thermal.attach(model);
     couplings.participants.push_back(&thermal);
+    // A settle whose end state a restart deck starts from must hold the
+    // pre-tension the transient would build in its first milliseconds.
+    thermal.follow_transient_while_settling(opt.settle_only);
     result.approximations.push_back(
-        "*LOAD_THERMAL_VARIABLE: one temperature per element (the mean of its nodes'), no heat conduction; in dynamic "
-        "relaxation without LCIDR the temperature stays at its transient value at time 0");
+        std::string("*LOAD_THERMAL_VARIABLE: one temperature per element (the mean of its nodes'), no heat conduction; ") +
+        (opt.settle_only ? "while settling, a record without LCIDR follows its transient curve through the settle's "
+                           "pseudo-time (so a shrink pre-tension is built before the state is saved)"
+                         : "in dynamic relaxation without LCIDR the temperature stays at its transient value at time 0"));
   }
 
   if (contacts) couplings.participants.push_back(contacts.get());  // last: ties move the forces of the others too
@@ -419,7 +424,10 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     // What the restart deck starts under (a ramp's end, not where it stopped).
     loads.body_acceleration(Phase::Transient, 0, result.body_acceleration);
     if (opt.settle_only) result.peak_node_speed = sim.peak_node_speed();
-    if (opt.capture_state && opt.settle_only) result.settled = capture_settled_state(model, airbags, contacts != nullptr);
+    if (opt.capture_state && opt.settle_only) {
+      result.settled = capture_settled_state(model, airbags, contacts != nullptr);
+      for (FieldEdit& e : thermal.restart_edits(Phase::Relaxation, sim.time())) result.settled.edits.push_back(std::move(e));
+    }
     if (!result.relaxation_converged && ok)
       result.approximations.push_back(fmt::format(
           "dynamic relaxation did not converge below DRTOL {}{} (stopped at pseudo-time {:.6g} after {} cycles)",
@@ -507,7 +515,10 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   }
   recorder.move_into(result);
   if (contacts) result.contacts = contacts->summaries(model);
-  if (opt.capture_state && !opt.settle_only) result.settled = capture_settled_state(model, airbags, contacts != nullptr);
+  if (opt.capture_state && !opt.settle_only) {
+    result.settled = capture_settled_state(model, airbags, contacts != nullptr);
+    for (FieldEdit& e : thermal.restart_edits(Phase::Transient, sim.time())) result.settled.edits.push_back(std::move(e));
+  }
   result.final_node_id = model.resolved.nodes.id;
   result.final_xyz = model.nodes.x;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -111,7 +111,13 @@ SettledState capture_settled_state(const Model& model, const Airbags& airbags, b
           "part {}: a tubular beam section; its points are written in rigkit's order, which LS-DYNA's is not "
           "established to be (rigkit reads them back exactly)",
           part.id));
-    if (block.extra_history_values() > 0)
+    const ResolvedMaterial* material = rp ? model.resolved.material(rp->material_id) : nullptr;
+    const bool thermal = material && (material->keyword.find("ELASTIC_PLASTIC_THERMAL") != std::string::npos ||
+                                      material->keyword == "MAT_004");
+    // MAT_004's history beyond the plastic strain is the previous
+    // temperature: the restart deck holds the settled temperature, and the
+    // first step takes it again, so nothing is lost.
+    if (block.extra_history_values() > 0 && !thermal)
       out.not_kept.push_back(fmt::format("part {}: {} history value(s) per point beyond the effective plastic strain "
                                          "(NHISV 0 is written)",
                                          part.id, block.extra_history_values()));

@@ -66,6 +66,8 @@ ThermalLoads ThermalLoads::build(const Deck& deck, const Model& model, const Set
     curve_of(r, "lcidr", l.main.relaxation);
     curve_of(r, "lcide", l.exempt.curve);
     curve_of(r, "lcidedr", l.exempt.relaxation);
+    l.keyword = r.ref();
+    l.first_card = r.first_card();
     out.loads_.push_back(std::move(l));
   }
   if (!problems.empty()) throw DeckError(std::move(problems));
@@ -74,8 +76,8 @@ ThermalLoads ThermalLoads::build(const Deck& deck, const Model& model, const Set
   return out;
 }
 
-double ThermalLoads::value(const Group& g, Phase phase, double t) {
-  if (phase == Phase::Relaxation) {
+double ThermalLoads::value(const Group& g, Phase phase, double t) const {
+  if (phase == Phase::Relaxation && !(follow_transient_ && !g.relaxation.curve)) {
     if (g.relaxation.curve) return g.base + g.scale * g.relaxation.at(t);
     return g.base + g.scale * (g.curve.curve ? g.curve.at(0) : 0.0);
   }
@@ -90,6 +92,21 @@ void ThermalLoads::update(Phase phase, double t) {
       for (uint32_t row : g->rows) temperature_[row] = temperature;
     }
   }
+}
+
+std::vector<FieldEdit> ThermalLoads::restart_edits(Phase phase, double t) const {
+  std::vector<FieldEdit> out;
+  for (const Load& l : loads_) {
+    auto hold = [&](const Group& g, const char* scale, const char* base, const char* who) {
+      const double temperature = value(g, phase, t);
+      const std::string why = fmt::format("*LOAD_THERMAL_VARIABLE {}: held at its settled temperature {:.6g}", who, temperature);
+      out.push_back({l.keyword.file, l.keyword.keyword, l.first_card, scale, 0.0, why});
+      out.push_back({l.keyword.file, l.keyword.keyword, l.first_card, base, temperature, why});
+    };
+    hold(l.main, "ts", "tb", "NSID nodes");
+    if (!l.exempt.rows.empty()) hold(l.exempt, "tse", "tbe", "NSIDEX nodes");
+  }
+  return out;
 }
 
 void ThermalLoads::attach(Model& model) const {

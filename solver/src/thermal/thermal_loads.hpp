@@ -9,6 +9,12 @@
 // at time 0 of the transient (an assumption: the manual does not say what
 // the transient curve does during relaxation).
 //
+// A settle that is all the run does (gravity-init) can instead follow the
+// transient curve through its pseudo-time (follow_transient_while_settling),
+// so that a pre-tension the transient would build in its first
+// milliseconds (the reference model's U-bolt shrink) is in the settled
+// state; restart_edits() then hold each group at its settled temperature.
+//
 // BOXID, and LCID = 0 with TS != 0 (what would multiply TS is not stated),
 // are refused by the keyword support; FCTTEM of an include is not applied.
 #include <cstdint>
@@ -18,6 +24,7 @@
 #include "model/model.hpp"
 #include "model/participant.hpp"
 #include "model/sets.hpp"
+#include "rigkit/solver/run.hpp"
 
 namespace rigkit::solver {
 
@@ -37,6 +44,13 @@ class ThermalLoads : public Participant {
   // The cycle: temperatures at t_n before the element forces read them.
   void before_forces(Phase phase, double t) override { update(phase, t); }
   const std::vector<double>& temperatures() const { return temperature_; }
+  void follow_transient_while_settling(bool on) { follow_transient_ = on; }
+  bool follows_transient_while_settling() const { return follow_transient_; }
+  // What a restart deck needs to start at the temperatures of (phase, t):
+  // TS = 0 and TB = the temperature (TSE, TBE for the exempted nodes) of
+  // every record, so that no temperature change, and no thermal strain,
+  // comes on top of the stresses dynain.k gives back.
+  std::vector<FieldEdit> restart_edits(Phase phase, double t) const;
 
  private:
   struct Group {
@@ -46,8 +60,11 @@ class ThermalLoads : public Participant {
   };
   struct Load {
     Group main, exempt;
+    KeywordRef keyword;  // the record, for restart_edits()
+    uint32_t first_card = 0;
   };
-  static double value(const Group& g, Phase phase, double t);
+  double value(const Group& g, Phase phase, double t) const;
+  bool follow_transient_ = false;
   std::vector<Load> loads_;
   std::vector<double> temperature_;
 };
