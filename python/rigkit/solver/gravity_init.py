@@ -519,7 +519,8 @@ def report_text(r: GravityInitResult) -> str:
         lines += ["", "support loads at the end of the settle (contact interfaces and rigid walls):"]
         lines += [f"  {x['kind']} {x['id']}{_titled(x.get('title'))}: {x['load']:.6g}" for x in r.settled_supports]
         lines.append(f"  along gravity, all together: {total['along_gravity']:.6g} = {total['of_weight']:.4f} of the "
-                     "weight (the rest is carried by constraints and springs to fixed nodes, which are not measured)")
+                     "weight (constraints and springs to fixed nodes are not measured; where bodies rest on each other, "
+                     "as ballast on a floor, the same weight counts once for each interface it passes)")
     lines += _wheel_lines(d["wheel_loads"], s["weight"]) + _spring_lines(d["springs"])
     if r.supports:
         lines += ["", "support loads at the end of the check run:"]
