@@ -22,9 +22,10 @@ them by path.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
+
+from rigkit._json_file import load_json
 
 TESTS = Path(__file__).resolve().parent / "tests"
 
@@ -140,10 +141,4 @@ def load(name_or_path: str | Path) -> TestConditions:
         if not path.is_file():
             raise TestConditionError(f"no test called {name_or_path!r}; rigkit has {', '.join(available())}, "
                                      "or give the path of a file of the same shape")
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise TestConditionError(f"{path}: {exc.strerror or exc}") from None
-    except json.JSONDecodeError as exc:
-        raise TestConditionError(f"{path}:{exc.lineno}: not JSON ({exc.msg})") from None
-    return parse(data, str(path))
+    return parse(load_json(path, TestConditionError), str(path))

@@ -58,7 +58,7 @@ def test_a_users_file_loads_by_path_and_bad_ones_name_the_field(tmp_path):
     with pytest.raises(tc.TestConditionError, match="friction: field 'tire_barrier' is missing"):
         tc.load(tmp_path / "bad.json")
     (tmp_path / "broken.json").write_text("{\n  \"name\": \n")
-    with pytest.raises(tc.TestConditionError, match=r"broken.json:3: not JSON"):
+    with pytest.raises(tc.TestConditionError, match=r"broken.json:3:\d+: not valid JSON"):
         tc.load(tmp_path / "broken.json")
     with pytest.raises(tc.TestConditionError, match="no test called 'TL9'"):
         tc.load("TL9")

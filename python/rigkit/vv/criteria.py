@@ -9,10 +9,11 @@ named sets and user overrides.
 from __future__ import annotations
 
 import copy
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
+
+from rigkit._json_file import load_json
 
 _PACKAGED = Path(__file__).with_name("criteria.json")
 
@@ -25,12 +26,7 @@ class Criteria:
     @classmethod
     def load(cls, path: str | Path | None = None) -> "Criteria":
         file = Path(path) if path is not None else _PACKAGED
-        try:
-            data = json.loads(file.read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise ValueError(f"{file}: cannot read criteria: {exc.strerror or exc}") from None
-        except json.JSONDecodeError as exc:
-            raise ValueError(f"{file}:{exc.lineno}:{exc.colno}: criteria are not valid JSON: {exc.msg}") from None
+        data = load_json(file, what="criteria")
         if not isinstance(data, dict) or "time_history" not in data:
             raise ValueError(f"{file}: criteria file needs a \"time_history\" object")
         return cls(data, str(file))

@@ -17,9 +17,9 @@ verification reads its keys (see rigkit.vv.verification).
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+from rigkit._json_file import load_json
 from rigkit.vv.curves import Curve, CurveSet
 
 
@@ -30,12 +30,7 @@ def _require(condition: bool, path: Path, message: str) -> None:
 
 def read_history_json(path: str | Path) -> CurveSet:
     path = Path(path)
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise ValueError(f"{path}: cannot read: {exc.strerror or exc}") from None
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}:{exc.lineno}:{exc.colno}: not valid JSON: {exc.msg}") from None
+    doc = load_json(path)
     _require(isinstance(doc, dict) and doc.get("format") == "rigkit-history", path,
              "not a rigkit history file (expected \"format\": \"rigkit-history\")")
     _require(doc.get("version") == 1, path, f"history version {doc.get('version')!r} is not supported (only 1)")
