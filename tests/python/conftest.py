@@ -35,8 +35,7 @@ def reference() -> Path:
     """The report's reference sheets (../shared/reference, or RIGKIT_REFERENCE)."""
     path = Path(os.environ.get("RIGKIT_REFERENCE", ROOT.parent / "shared" / "reference"))
     if not (path / "vehicles.json").is_file():
-        # CI has ../shared beside the checkout and must not skip (see .ci/run).
-        if os.environ.get("RIGKIT_REQUIRE_CORPUS") == "1":
-            pytest.fail(f"reference sheets not found at {path} and RIGKIT_REQUIRE_CORPUS=1")
-        pytest.skip(f"reference sheets not found at {path} (set RIGKIT_REFERENCE)")
+        # The sheets are the tests' published numbers: without them the
+        # tests cannot run, and they fail rather than pass unseen.
+        pytest.fail(f"reference sheets not found at {path} (set RIGKIT_REFERENCE)")
     return path

@@ -25,6 +25,7 @@ from typing import Callable
 
 import numpy as np
 
+from rigkit._json_file import load_json
 from rigkit.solver import restart_files
 from rigkit.solver._files import Staging
 from rigkit.solver.outputs import nodesin_text
@@ -235,7 +236,7 @@ def against_statics(groups: dict, statics: Path, units: str) -> dict | None:
     without the file, or with no M1, M2+M3, M4+M5 to compare."""
     if not groups or not statics.is_file():
         return None
-    loads = json.loads(statics.read_text()).get("axle_loads_kg", {})
+    loads = load_json(statics, what="build-trailer summary").get("axle_loads_kg", {})
     kg = _KG_PER_MASS_UNIT.get(units)
     if kg is None:
         return {"file": statics.name, "groups": {}, "note": f"not compared: the deck's mass unit in {units} is not known"}
@@ -451,7 +452,7 @@ def _where_the_motion_is(settle: RunResult) -> list[str]:
     if len(rel.get("leading_part", ())) and int(rel["leading_part"][-1]) != 0:
         part = int(rel["leading_part"][-1])
         title = next((p.get("title", "") for p in settle.parts if int(p["id"]) == part), "")
-        line += (f"; part {part}{f' ({title})' if title else ''} held {float(rel['leading_share'][-1]):.0%} of the "
+        line += (f"; part {part}{_titled(title)} held {float(rel['leading_share'][-1]):.0%} of the "
                  "kinetic energy")
     return [line]
 
@@ -495,8 +496,9 @@ def _spring_lines(parts: list[dict]) -> list[str]:
     return lines
 
 
-def report_text(r: GravityInitResult) -> str:
-    d = report_dict(r)
+def report_text(r: GravityInitResult, d: dict | None = None) -> str:
+    """settle.txt; d is report_dict(r) when the caller has it already."""
+    d = d if d is not None else report_dict(r)
     s = d["settle"]
     verdict = "PASS: the GravInit deck starts at rest by every check below" if r.passed else \
         "FAIL: " + ("the settle did not converge; " if not r.converged else "") + \
@@ -535,9 +537,10 @@ def report_text(r: GravityInitResult) -> str:
 
 def _write_report(stage, r: GravityInitResult) -> None:
     _plot(stage, r)
-    stage.write_text("settle.txt", report_text(r))
-    r.files = list(stage.files) + ["settle.json"]
-    stage.write_text("settle.json", json.dumps(report_dict(r), indent=2, default=float))
+    r.files = list(stage.files) + ["settle.txt", "settle.json"]
+    d = report_dict(r)
+    stage.write_text("settle.txt", report_text(r, d))
+    stage.write_text("settle.json", json.dumps(d, indent=2, default=float))
 
 
 def _plot(stage, r: GravityInitResult) -> None:

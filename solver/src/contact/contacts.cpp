@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <tuple>
 #include <fmt/format.h>
 
@@ -221,7 +222,6 @@ void Contacts::add_internal(const ForceStage& stage, NodalArrays& nodes) {
       }
     }
     if (on) ++f.active_cycles;
-    locate(f, nodes);
     f.peak_energy = std::max(f.peak_energy, f.energy);
     f.lowest_energy = std::min(f.lowest_energy, f.energy);
   }
@@ -236,15 +236,45 @@ void Contacts::add_internal(const ForceStage& stage, NodalArrays& nodes) {
     }
 }
 
-void Contacts::locate(Interface& f, const NodalArrays& nodes) {
-  double sum = 0, at[3] = {0, 0, 0};
-  if (!f.passes.empty())
-    for (const PenaltyPass::Touch& touch : f.passes.front()->touches()) {
-      const double w = std::sqrt(touch.f[0] * touch.f[0] + touch.f[1] * touch.f[1] + touch.f[2] * touch.f[2]);
-      sum += w;
-      for (int d = 0; d < 3; ++d) at[d] += w * nodes.x[3 * size_t(touch.slave) + size_t(d)];
+namespace {
+
+// The force on the touching slave nodes of a pass, summed by group_of(slave
+// row), each with where it acts: the mean of the nodes' positions weighted
+// by their force magnitudes.
+template <class GroupOf>
+std::vector<ContactPartLoad> touch_loads(const PenaltyPass& pass, const std::vector<double>& x, GroupOf group_of) {
+  std::vector<ContactPartLoad> out;
+  std::vector<double> weight;
+  for (const PenaltyPass::Touch& touch : pass.touches()) {
+    const int64_t group = group_of(touch.slave);
+    auto it = std::find_if(out.begin(), out.end(), [&](const ContactPartLoad& p) { return p.part_id == group; });
+    if (it == out.end()) {
+      out.push_back({group, {0, 0, 0}, {0, 0, 0}});
+      weight.push_back(0);
+      it = out.end() - 1;
     }
-  for (int d = 0; d < 3; ++d) f.centre[d] = sum > 0 ? at[d] / sum : kNaN;
+    const double w = std::sqrt(touch.f[0] * touch.f[0] + touch.f[1] * touch.f[1] + touch.f[2] * touch.f[2]);
+    weight[size_t(it - out.begin())] += w;
+    for (int d = 0; d < 3; ++d) {
+      it->force[d] += touch.f[d];
+      it->at[d] += w * x[3 * size_t(touch.slave) + size_t(d)];
+    }
+  }
+  for (size_t k = 0; k < out.size(); ++k)
+    for (int d = 0; d < 3; ++d)
+      out[k].at[d] = weight[k] > 0 ? out[k].at[d] / weight[k] : std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
+}  // namespace
+
+std::array<double, 3> Contacts::centre(size_t i, const NodalArrays& nodes) const {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const Interface& f = interfaces_[i];
+  if (f.passes.empty()) return {nan, nan, nan};
+  const auto all = touch_loads(*f.passes.front(), nodes.x, [](uint32_t) { return int64_t(0); });
+  if (all.empty()) return {nan, nan, nan};
+  return {all[0].at[0], all[0].at[1], all[0].at[2]};
 }
 
 // A force transducer's force: what the other penalty contacts exert on its
@@ -322,36 +352,6 @@ std::vector<uint32_t> Contacts::driven_nodes() const {
   return out;
 }
 
-namespace {
-
-// A node's part for the loads by part: the first it belongs to (a tyre's
-// nodes belong to the tyre alone).
-std::vector<ContactPartLoad> part_loads(const PenaltyPass& pass, const Model& model) {
-  std::vector<ContactPartLoad> out;
-  std::vector<double> weight;
-  for (const PenaltyPass::Touch& touch : pass.touches()) {
-    const auto& parts = model.node_parts[touch.slave];
-    const int64_t part = parts.empty() ? 0 : parts.front();
-    auto it = std::find_if(out.begin(), out.end(), [&](const ContactPartLoad& p) { return p.part_id == part; });
-    if (it == out.end()) {
-      out.push_back({part, {0, 0, 0}, {0, 0, 0}});
-      weight.push_back(0);
-      it = out.end() - 1;
-    }
-    const double w = std::sqrt(touch.f[0] * touch.f[0] + touch.f[1] * touch.f[1] + touch.f[2] * touch.f[2]);
-    weight[size_t(it - out.begin())] += w;
-    for (int d = 0; d < 3; ++d) {
-      it->force[d] += touch.f[d];
-      it->at[d] += w * model.nodes.x[3 * size_t(touch.slave) + size_t(d)];
-    }
-  }
-  for (size_t k = 0; k < out.size(); ++k)
-    for (int d = 0; d < 3; ++d) out[k].at[d] = weight[k] > 0 ? out[k].at[d] / weight[k] : std::numeric_limits<double>::quiet_NaN();
-  return out;
-}
-
-}  // namespace
-
 std::vector<ContactSummary> Contacts::summaries(const Model& model) const {
   std::vector<ContactSummary> out;
   for (const Interface& f : interfaces_) {
@@ -389,7 +389,12 @@ std::vector<ContactSummary> Contacts::summaries(const Model& model) const {
         s.search_seconds += f.edges->search_seconds();
         s.initial_edge_overlaps = f.initial_edge_overlaps;
       }
-      if (!f.passes.empty()) s.part_loads = part_loads(*f.passes.front(), model);
+      // By part: a node's first part (a tyre's nodes belong to the tyre alone).
+      if (!f.passes.empty())
+        s.part_loads = touch_loads(*f.passes.front(), model.nodes.x, [&](uint32_t row) {
+          const auto& parts = model.node_parts[row];
+          return parts.empty() ? int64_t(0) : parts.front();
+        });
       s.initial_penetrations = f.initial.count;
       s.nodes_moved = f.initial.moved;
       s.largest_initial_penetration = f.initial.largest;

@@ -7,8 +7,8 @@
 // active from |BT| to |DT| unless DT < 0 (then it is off for the whole
 // relaxation); after a relaxation a negative BT no longer delays it, and a
 // positive BT and |DT| apply as given.
+#include <array>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,16 +48,16 @@ class Contacts : public Participant {
   int64_t id(size_t i) const { return interfaces_[i].def.id; }
   const double* force(size_t i) const { return interfaces_[i].force; }
   const double* impulse(size_t i) const { return interfaces_[i].impulse; }
-  // Where the force acts: the mean of the touching slave nodes' positions
-  // weighted by their force magnitudes (NaN when nothing touches, and for
-  // ties and transducers). A tyre's is its contact patch.
-  const double* centre(size_t i) const { return interfaces_[i].centre; }
+  // Where the force acts now: the mean of the touching slave nodes'
+  // positions weighted by their force magnitudes (NaN when nothing touches,
+  // and for ties and transducers). A tyre's is its contact patch. Computed
+  // when asked (the recorder's samples), not every cycle.
+  std::array<double, 3> centre(size_t i, const NodalArrays& nodes) const;
   double energy(size_t i) const { return interfaces_[i].energy; }
   // What each interface did, for the run report.
   std::vector<ContactSummary> summaries(const Model& model) const;
 
  private:
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   struct Interface {
     ContactDefinition def;
     std::vector<std::unique_ptr<PenaltyPass>> passes;  // one, or two for a two-way contact
@@ -69,14 +69,12 @@ class Contacts : public Participant {
     InitialPenetrations initial;
     std::vector<uint8_t> in_slave, in_master;  // force transducer: its sides' nodes (per node row)
     double force[3] = {0, 0, 0};
-    double centre[3] = {kNaN, kNaN, kNaN};
     double impulse[3] = {0, 0, 0};  // sum of force x (dt_prev + dt_next) / 2 over the cycles
     double energy = 0, peak_energy = 0, lowest_energy = 0;
     int64_t active_cycles = 0;
     double seconds = 0;  // wall time in this interface's stages
   };
   bool active(const ContactDefinition& c, Phase phase, double t) const;
-  static void locate(Interface& f, const NodalArrays& nodes);
   void measure(Interface& transducer) const;
   std::vector<Interface> interfaces_;
   bool relaxation_seen_ = false;

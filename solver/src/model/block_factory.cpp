@@ -15,6 +15,9 @@
 namespace rigkit::solver {
 
 bool is_rigid_material(const ResolvedMaterial& m) { return m.keyword == "MAT_RIGID"; }
+bool is_elastic_plastic_thermal(const ResolvedMaterial& m) {
+  return m.keyword.find("ELASTIC_PLASTIC_THERMAL") != std::string::npos || m.keyword == "MAT_004";
+}
 
 int effective_elform(const ResolvedSection& s) {
   if (s.elform != 0) return s.elform;

@@ -19,6 +19,8 @@ class CurveTable;
 std::string part_unsupported_reason(const Deck& deck, const ResolvedModel& model, const ResolvedPart& part);
 
 bool is_rigid_material(const ResolvedMaterial& m);
+// *MAT_ELASTIC_PLASTIC_THERMAL (MAT_004): its stresses follow the nodal temperatures.
+bool is_elastic_plastic_thermal(const ResolvedMaterial& m);
 
 // ELFORM as LS-DYNA reads a blank or zero: the family's default.
 int effective_elform(const ResolvedSection& s);

@@ -38,6 +38,8 @@ class Constraints {
   // Each node's fixed DOFs (*BOUNDARY_SPC, node codes): bits 0-2
   // translations, 3-5 rotations. A DOF fixed this way needs no mass.
   const std::vector<uint8_t>& fixed_dofs() const { return fixed_; }
+  // All three translations of node `row` fixed (it carries no load to its supports).
+  bool translations_fixed(size_t row) const { return row < fixed_.size() && (fixed_[row] & 7) == 7; }
   // Nodes with prescribed motion (the rigid wall leaves them alone).
   const std::vector<uint8_t>& prescribed_nodes() const { return prescribed_; }
   // Some DOF 9-11 turn (VAD 2) has a BIRTH time (read as said above).

@@ -65,7 +65,10 @@ void Recorder::maybe_record(double t, const Simulation& sim, RigidWalls& walls, 
     h.impulse_x.push_back(contacts_->impulse(i)[0]);
     h.impulse_y.push_back(contacts_->impulse(i)[1]);
     h.impulse_z.push_back(contacts_->impulse(i)[2]);
-    for (int d = 0; d < 3; ++d) (d == 0 ? h.cx : d == 1 ? h.cy : h.cz).push_back(contacts_->centre(i)[d]);
+    const std::array<double, 3> at = contacts_->centre(i, na);
+    h.cx.push_back(at[0]);
+    h.cy.push_back(at[1]);
+    h.cz.push_back(at[2]);
   }
   for (size_t w = 0; w < ws.size(); ++w) {
     walls_[w].time.push_back(t);

@@ -128,12 +128,12 @@ void check_spring_masses(Model& model, const RigidBodies* rigid, const std::vect
 // nodes that are not rigid-body slaves (elements, *ELEMENT_MASS,
 // *ELEMENT_INERTIA) plus every rigid body's mass (*PART_INERTIA and CNRB
 // _INERTIA as given).
-// With `fixed` (each node's SPC bits), only the mass free to move: nodes
-// whose three translations are fixed and bodies whose CON1 holds them are
+// With `spc` (the constraints), only the mass free to move: nodes whose three
+// translations are fixed and bodies whose CON1 holds them are
 // left out (what the supports of a settled model carry is the weight of the rest).
 double moving_mass(const Model& model, const RigidBodies* rigid, const std::vector<uint32_t>& tied,
-                   const std::vector<uint8_t>* fixed = nullptr) {
-  auto held = [&](size_t i) { return fixed && i < fixed->size() && ((*fixed)[i] & 7) == 7; };
+                   const Constraints* spc = nullptr) {
+  auto held = [&](size_t i) { return spc && spc->translations_fixed(i); };
   double total = 0;
   for (size_t i = 0; i < model.nodes.size(); ++i)
     if ((!rigid || !rigid->is_slave()[i]) && !held(i)) total += model.nodes.mass[i] - model.nodes.added_mass[i];
@@ -141,7 +141,7 @@ double moving_mass(const Model& model, const RigidBodies* rigid, const std::vect
     if (!held(r)) total -= model.nodes.mass[r];  // a tied node's mass is counted at its master segment's nodes
   if (rigid)
     for (size_t b = 0; b < rigid->size(); ++b)
-      if (!fixed || !rigid->translation_fixed(b)) total += rigid->body(b).mass;
+      if (!spc || !rigid->translation_fixed(b)) total += rigid->body(b).mass;
   return total;
 }
 
@@ -223,7 +223,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       Contacts::build(deck, model, sets, rigid_body, constraints.prescribed_nodes(), opt.skip_contact, result.approximations);
   const std::vector<uint32_t> tied_nodes = contacts ? contacts->driven_nodes() : std::vector<uint32_t>{};
   result.model_mass = moving_mass(model, couplings.rigid, tied_nodes);
-  result.free_mass = moving_mass(model, couplings.rigid, tied_nodes, &constraints.fixed_dofs());
+  result.free_mass = moving_mass(model, couplings.rigid, tied_nodes, &constraints);
   Joints joints = Joints::build(deck, model.resolved);
   if (joints.size() > 0) {
     // A slave node moves with its body: the joint spring sees the body's mass
@@ -305,6 +305,12 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       "displacement (at most a quarter of the settle so far), as the distortional kinetic energy (a model moving as a whole does not converge); the "
       "relaxation factor and the damped settle act on the rigid bodies too");
   Simulation sim(model, loads, constraints, walls, time_step, couplings, shooting_speed);
+  // What a restart deck needs from where the run is now (the thermal loads
+  // held at their temperatures of `phase`).
+  auto capture_state = [&](Phase phase) {
+    result.settled = capture_settled_state(model, airbags, contacts != nullptr);
+    for (FieldEdit& e : thermal.restart_edits(phase, sim.time())) result.settled.edits.push_back(std::move(e));
+  };
 
   double base_total = 0;  // total energy at the start of the transient
   bool first = true;      // the transient's first cycle is still to come
@@ -424,10 +430,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
     // What the restart deck starts under (a ramp's end, not where it stopped).
     loads.body_acceleration(Phase::Transient, 0, result.body_acceleration);
     if (opt.settle_only) result.peak_node_speed = sim.peak_node_speed();
-    if (opt.capture_state && opt.settle_only) {
-      result.settled = capture_settled_state(model, airbags, contacts != nullptr);
-      for (FieldEdit& e : thermal.restart_edits(Phase::Relaxation, sim.time())) result.settled.edits.push_back(std::move(e));
-    }
+    if (opt.capture_state && opt.settle_only) capture_state(Phase::Relaxation);
     if (!result.relaxation_converged && ok)
       result.approximations.push_back(fmt::format(
           "dynamic relaxation did not converge below DRTOL {}{} (stopped at pseudo-time {:.6g} after {} cycles)",
@@ -515,10 +518,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
   }
   recorder.move_into(result);
   if (contacts) result.contacts = contacts->summaries(model);
-  if (opt.capture_state && !opt.settle_only) {
-    result.settled = capture_settled_state(model, airbags, contacts != nullptr);
-    for (FieldEdit& e : thermal.restart_edits(Phase::Transient, sim.time())) result.settled.edits.push_back(std::move(e));
-  }
+  if (opt.capture_state && !opt.settle_only) capture_state(Phase::Transient);
   result.final_node_id = model.resolved.nodes.id;
   result.final_xyz = model.nodes.x;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -5,6 +5,7 @@
 #include "airbag/airbags.hpp"
 #include "beam/beam_initial_state.hpp"
 #include "discrete/discrete.hpp"
+#include "model/block_factory.hpp"
 #include "model/model.hpp"
 
 namespace rigkit::solver {
@@ -112,8 +113,7 @@ SettledState capture_settled_state(const Model& model, const Airbags& airbags, b
           "established to be (rigkit reads them back exactly)",
           part.id));
     const ResolvedMaterial* material = rp ? model.resolved.material(rp->material_id) : nullptr;
-    const bool thermal = material && (material->keyword.find("ELASTIC_PLASTIC_THERMAL") != std::string::npos ||
-                                      material->keyword == "MAT_004");
+    const bool thermal = material && is_elastic_plastic_thermal(*material);
     // MAT_004's history beyond the plastic strain is the previous
     // temperature: the restart deck holds the settled temperature, and the
     // first step takes it again, so nothing is lost.

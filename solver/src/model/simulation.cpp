@@ -116,10 +116,9 @@ double Simulation::out_of_balance(const CycleOptions& o, double dt_avg, const do
   const double h = 0.5 * o.damping * dt_avg, f = o.velocity_factor > 0 ? o.velocity_factor : 1.0;
   const double g = std::sqrt(body_acc[0] * body_acc[0] + body_acc[1] * body_acc[1] + body_acc[2] * body_acc[2]);
   auto force = [&](double m, double v0, double v1) { return m * ((v1 / f) * (1 + h) - (1 - h) * v0) / dt_avg; };
-  const std::vector<uint8_t>& fixed = constraints_.fixed_dofs();
   double r2 = 0, w2 = 0;
   for (size_t i = 0; i < na.size(); ++i) {
-    if (slave_[i] || driven_[i] || (i < fixed.size() && (fixed[i] & 7) == 7)) continue;
+    if (slave_[i] || driven_[i] || constraints_.translations_fixed(i)) continue;
     const double m = na.mass[i];
     for (int d = 0; d < 3; ++d) {
       const double r = force(m, v_old_[3 * i + size_t(d)], na.v[3 * i + size_t(d)]);

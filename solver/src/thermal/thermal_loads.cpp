@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "curve/curve_table.hpp"
+#include "model/block_factory.hpp"
 #include "model/deck_records.hpp"
 #include "thermal/temperature_receiver.hpp"
 
@@ -123,7 +124,7 @@ void ThermalLoads::attach(Model& model) const {
     for (const ResolvedPart& rp : model.resolved.parts) {
       if (rp.id != p.id) continue;
       const ResolvedMaterial* m = model.resolved.material(rp.material_id);
-      if (m && (m->keyword.find("ELASTIC_PLASTIC_THERMAL") != std::string::npos || m->keyword == "MAT_004"))
+      if (m && is_elastic_plastic_thermal(*m))
         problems.push_back({Severity::Error, "unsupported", rp.where,
                             fmt::format("part {}: its {} elements do not receive temperatures, so *MAT_ELASTIC_PLASTIC_THERMAL "
                                         "cannot follow *LOAD_THERMAL_VARIABLE",

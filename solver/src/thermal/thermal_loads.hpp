@@ -45,7 +45,6 @@ class ThermalLoads : public Participant {
   void before_forces(Phase phase, double t) override { update(phase, t); }
   const std::vector<double>& temperatures() const { return temperature_; }
   void follow_transient_while_settling(bool on) { follow_transient_ = on; }
-  bool follows_transient_while_settling() const { return follow_transient_; }
   // What a restart deck needs to start at the temperatures of (phase, t):
   // TS = 0 and TB = the temperature (TSE, TBE for the exempted nodes) of
   // every record, so that no temperature change, and no thermal strain,
