@@ -68,8 +68,10 @@ std::unique_ptr<Contacts> Contacts::build(const Deck& deck, Model& model, const 
       }
       ContactSides sides = build_sides(deck, model, sets, d, defs.controls);
       if (d.tied()) {
-        it.tie = std::make_unique<TiedInterface>(d, std::move(sides), model.nodes, rigid_slave, ids);
-        for (uint32_t r : it.tie->driven_nodes()) {
+        it.tie = std::make_unique<TiedInterface>(d, std::move(sides), model.nodes, rigid_body, ids);
+        std::vector<uint32_t> taken = it.tie->driven_nodes();
+        for (const auto& [r, body] : it.tie->for_rigid_bodies()) taken.push_back(r);
+        for (uint32_t r : taken) {
           if (tied[r])
             problems.push_back({Severity::Error, "unsupported", d.slave.where,
                                 fmt::format("contact {} ({}): node {} is already tied by another contact; a node can be "
@@ -349,6 +351,20 @@ std::vector<uint32_t> Contacts::driven_nodes() const {
       auto d = f.tie->driven_nodes();
       out.insert(out.end(), d.begin(), d.end());
     }
+  return out;
+}
+
+std::vector<std::pair<uint32_t, int32_t>> Contacts::for_rigid_bodies() const {
+  std::vector<std::pair<uint32_t, int32_t>> out;
+  for (const Interface& f : interfaces_)
+    if (f.tie) out.insert(out.end(), f.tie->for_rigid_bodies().begin(), f.tie->for_rigid_bodies().end());
+  return out;
+}
+
+std::vector<MassForBody> Contacts::masses_for_rigid_bodies() const {
+  std::vector<MassForBody> out;
+  for (const Interface& f : interfaces_)
+    if (f.tie) out.insert(out.end(), f.tie->masses_for_rigid_bodies().begin(), f.tie->masses_for_rigid_bodies().end());
   return out;
 }
 

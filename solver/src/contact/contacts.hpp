@@ -39,6 +39,11 @@ class Contacts : public Participant {
   void constrain_velocities(NodalArrays& nodes, double dt_next) override;
   void add_energies(Energies& e) const override;
   std::vector<uint32_t> driven_nodes() const override;
+  // The constraint ties' slaves on segments wholly on one rigid body, which
+  // that body must take as its own nodes: (node row, body index).
+  std::vector<std::pair<uint32_t, int32_t>> for_rigid_bodies() const;
+  // The shares of tied slaves' masses the ties moved onto rigid bodies' nodes.
+  std::vector<MassForBody> masses_for_rigid_bodies() const;
   // The impulses start again with the transient (the settle's velocities are not kept either).
   void restart_clock() override;
 

@@ -10,7 +10,7 @@
 namespace rigkit::solver {
 
 TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, NodalArrays& nodes,
-                             const std::vector<uint8_t>& is_rigid_slave, const std::vector<int64_t>& node_ids)
+                             const std::vector<int32_t>& rigid_body, const std::vector<int64_t>& node_ids)
     : c_(c) {
   const MasterSegments& m = sides.master;
   const SlaveNodes& s = sides.slave;
@@ -23,10 +23,10 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
   std::vector<Diagnostic> refused;
   for (size_t i = 0; i < s.rows.size(); ++i) {
     const uint32_t r = s.rows[i];
-    if (is_rigid_slave[r] && constraint()) {
+    if (rigid_body[r] >= 0 && constraint()) {
       refused.push_back({Severity::Error, "unsupported", c.slave.where,
                          fmt::format("contact {} ({}): slave node {} belongs to a rigid body; a rigid body cannot be a tied "
-                                     "slave (tie it with *CONSTRAINED_EXTRA_NODES or make the rigid side the master)",
+                                     "slave (join it to the other side with *CONSTRAINED_EXTRA_NODES or another constraint)",
                                      c.id, c.title, node_ids[r])});
       continue;
     }
@@ -42,9 +42,26 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
     }
     Tie t;
     t.slave = r;
+    int bodies = 0, deformable = 0;  // how the master nodes that carry weight are held
+    int32_t body = -1;
     for (int a = 0; a < 4; ++a) {
       t.master[a] = m.nodes[4 * size_t(seg) + size_t(a)];
       t.weight[a] = hit.weight[a];
+      if (t.weight[a] == 0) continue;
+      const int32_t b = rigid_body[t.master[a]];
+      if (b < 0) ++deformable;
+      else if (b != body) body = b, ++bodies;
+    }
+    if (constraint() && bodies == 1 && deformable == 0) {
+      // A segment on one body moves rigidly, so the slave does too: the body
+      // takes it as one of its own nodes, mass and all.
+      if (c.tie == TieForm::Constraint) {  // onto the segment, as a tie would put it
+        report_.largest_projection = std::max(report_.largest_projection, hit.distance);
+        for (int d = 0; d < 3; ++d) nodes.x[3 * size_t(r) + size_t(d)] = nodes.x0[3 * size_t(r) + size_t(d)] = hit.point[d];
+      }
+      for_bodies_.emplace_back(r, body);
+      ++report_.tied;
+      continue;
     }
     for (int d = 0; d < 3; ++d) t.offset[d] = p[d] - hit.point[d];
     t.stiffness = std::min(s.stiffness[i], m.stiffness[size_t(seg)]);
@@ -58,7 +75,14 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
       }
     }
     if (constraint())
-      for (int a = 0; a < 4; ++a) nodes.mass[t.master[a]] += t.weight[a] * nodes.mass[r];
+      for (int a = 0; a < 4; ++a) {
+        const double share = t.weight[a] * nodes.mass[r];
+        nodes.mass[t.master[a]] += share;
+        // A master node on a rigid body moves with the body, whose mass,
+        // centre and inertia (fixed before the contacts) must take the share.
+        if (share > 0 && rigid_body[t.master[a]] >= 0)
+          masses_for_bodies_.push_back({rigid_body[t.master[a]], t.master[a], share});
+      }
     if (constraint() && rotations_ && !nodes.rotary.empty() && nodes.rotary[r] > 0) {
       bool masters_turn = true;
       for (int a = 0; a < 4; ++a) masters_turn &= t.weight[a] == 0 || nodes.rotary[t.master[a]] > 0;

@@ -24,6 +24,7 @@
 //     stiffness) holds x_s at sum N_i x_i + d; its energy is the interface's.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "contact/contact_definition.hpp"
@@ -39,14 +40,28 @@ struct TieReport {
   std::vector<int64_t> untied_nodes;  // node IDs (the first few)
 };
 
+// Mass a tie moved onto a master node of a rigid body.
+struct MassForBody {
+  int32_t body;
+  uint32_t node;  // the master node's row: where the mass sits
+  double mass;
+};
+
 class TiedInterface {
  public:
   // Projects the slaves at the current coordinates (moving them onto the
   // segment in the constraint form where `movable` allows) and moves their
-  // masses to the masters. `is_rigid_slave` marks nodes of rigid bodies:
-  // a tied slave on a rigid body is refused (DeckError).
+  // masses to the masters. `rigid_body` is each node's rigid body (-1:
+  // none). In the constraint forms a slave on a rigid body is refused
+  // (DeckError); one tied to a segment wholly on one body is not tied but
+  // handed to that body (for_rigid_bodies()), which moves it exactly as the
+  // tie would; the share of a slave's mass moved onto a master node of a
+  // rigid body is listed for that body to take (masses_for_rigid_bodies()).
   TiedInterface(const ContactDefinition& c, ContactSides sides, NodalArrays& nodes,
-                const std::vector<uint8_t>& is_rigid_slave, const std::vector<int64_t>& node_ids);
+                const std::vector<int32_t>& rigid_body, const std::vector<int64_t>& node_ids);
+  // The slaves handed to rigid bodies: (node row, body index).
+  const std::vector<std::pair<uint32_t, int32_t>>& for_rigid_bodies() const { return for_bodies_; }
+  const std::vector<MassForBody>& masses_for_rigid_bodies() const { return masses_for_bodies_; }
   const TieReport& report() const { return report_; }
   bool constraint() const { return c_.tie != TieForm::Offset; }
   // Constraint forms.
@@ -74,6 +89,8 @@ class TiedInterface {
   const ContactDefinition& c_;
   std::vector<Tie> ties_;
   std::vector<uint32_t> slave_index_;  // each tie's slave, as an index of the slave side
+  std::vector<std::pair<uint32_t, int32_t>> for_bodies_;
+  std::vector<MassForBody> masses_for_bodies_;
   TieReport report_;
   std::vector<NodalForce> current_, previous_;
   double resultant_[3] = {0, 0, 0};

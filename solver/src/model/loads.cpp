@@ -135,10 +135,11 @@ void Loads::add(Phase phase, double t, const NodalArrays& nodes, double* f) cons
     const double acc = value.value_or(0);
     if (acc == 0) continue;
     const uint8_t* rigid = rigid_slave_.empty() ? nullptr : rigid_slave_.data();
+    const double* tied = tied_in_.empty() ? nullptr : tied_in_.data();
 #pragma omp parallel for schedule(static) if (size_t(n) >= kParallelNodes)
     for (long long i = 0; i < n; ++i)
       if (body_nodes_[size_t(i)] && !(rigid && rigid[i]))
-        f[3 * i + b.dir] -= (nodes.mass[size_t(i)] - nodes.added_mass[size_t(i)]) * acc;
+        f[3 * i + b.dir] -= (nodes.mass[size_t(i)] - nodes.added_mass[size_t(i)] - (tied ? tied[i] : 0.0)) * acc;
   }
   for (const NodeLoad& nl : node_)
     if (nl.curve.acts_in(phase)) f[3 * size_t(nl.node) + size_t(nl.dir)] += nl.sf * nl.curve.at(t);

@@ -34,6 +34,10 @@ class Loads {
   // body whose mass is given by *PART_INERTIA would otherwise be loaded by
   // its nodes' masses): their nodes are left out of add().
   void leave_out_rigid_nodes(const std::vector<uint8_t>& rigid_slave) { rigid_slave_ = rigid_slave; }
+  // The mass constraint ties moved onto each node from their slaves (1 per
+  // node): a tied slave is loaded on its own mass and the tie carries that
+  // force to its segment, so loading the moved mass too would count it twice.
+  void leave_out_tied_mass(std::vector<double> tied_in) { tied_in_ = std::move(tied_in); }
   // The base acceleration of the body loads at t (force = -m a), and
   // whether they act on node `row` (all nodes, or *LOAD_BODY_PARTS's).
   void body_acceleration(Phase phase, double t, double a[3]) const;
@@ -65,6 +69,7 @@ class Loads {
   double ramp_ = 0;  // ramp_in_relaxation's duration; 0: no ramp
   std::vector<uint8_t> body_nodes_;  // 1 per node: body loads act on it (all, or *LOAD_BODY_PARTS)
   std::vector<uint8_t> rigid_slave_; // 1 per node of a rigid body (loaded through the body); empty: none
+  std::vector<double> tied_in_;      // leave_out_tied_mass's; empty: none
   std::vector<NodeLoad> node_;
 };
 

@@ -126,6 +126,38 @@ void check_spring_masses(Model& model, const RigidBodies* rigid, const std::vect
   if (!problems.empty()) throw DeckError(std::move(problems));
 }
 
+// What the constraint ties moved onto rigid bodies, given to the bodies:
+// slaves on segments wholly on one body become its nodes, and the shares of
+// the others' masses on a body's nodes join its mass, centre and inertia.
+void tie_onto_rigid_bodies(const Contacts& contacts, Model& model, RigidBodies& rigid, std::vector<int32_t>& rigid_body,
+                           Loads& loads, std::vector<std::string>& approximations) {
+  const auto taken = contacts.for_rigid_bodies();
+  const auto shares = contacts.masses_for_rigid_bodies();
+  if (taken.empty() && shares.empty()) return;
+  for (const auto& [row, body] : taken) {
+    rigid.adopt_node(size_t(body), row, model.nodes);
+    rigid_body[row] = body;
+  }
+  double shared = 0;
+  for (const MassForBody& s : shares) {
+    // The slave is loaded on its own mass and the tie carries that load over.
+    rigid.add_point_mass(size_t(s.body), &model.nodes.x[3 * size_t(s.node)], s.mass, 0.0, false);
+    shared += s.mass;
+  }
+  rigid.initialise(model.nodes);
+  loads.leave_out_rigid_nodes(rigid.is_slave());
+  if (!taken.empty())
+    approximations.push_back(fmt::format(
+        "tied contact: {} slave node(s) tied to segments wholly on a rigid body became nodes of that body (a "
+        "_CONSTRAINED_OFFSET gap then turns with the body)",
+        taken.size()));
+  if (!shares.empty())
+    approximations.push_back(fmt::format(
+        "tied contact: {:.6g} of tied slaves' mass, moved by the ties onto nodes of rigid bodies, joined those bodies' "
+        "mass, centre and inertia as point masses at those nodes",
+        shared));
+}
+
 // The mass the run moves, before mass scaling: the lumped masses of the
 // nodes that are not rigid-body slaves (elements, *ELEMENT_MASS,
 // *ELEMENT_INERTIA) plus every rigid body's mass (*PART_INERTIA and CNRB
@@ -231,8 +263,12 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       for (uint32_t r : rigid.body(b).nodes) rigid_body[r] = int32_t(b);
   check_spring_masses(model, couplings.rigid, rigid_body, constraints);
   // Contacts and ties (ties move their slaves' masses to the master nodes).
+  std::vector<double> tied_in = model.nodes.mass;  // less the masses before the ties move theirs
   std::unique_ptr<Contacts> contacts =
       Contacts::build(deck, model, sets, rigid_body, constraints.prescribed_nodes(), opt.skip_contact, result.approximations);
+  for (size_t i = 0; i < tied_in.size(); ++i) tied_in[i] = model.nodes.mass[i] - tied_in[i];
+  loads.leave_out_tied_mass(std::move(tied_in));
+  if (contacts) tie_onto_rigid_bodies(*contacts, model, rigid, rigid_body, loads, result.approximations);
   const std::vector<uint32_t> tied_nodes = contacts ? contacts->driven_nodes() : std::vector<uint32_t>{};
   result.model_mass = moving_mass(model, couplings.rigid, tied_nodes);
   result.free_mass = moving_mass(model, couplings.rigid, tied_nodes, &constraints);

@@ -29,6 +29,10 @@ struct Body {
   std::optional<std::array<double, 6>> initial_velocity;
   std::vector<rigid::GivenInertia> given;  // the deck's own mass properties, placed at the start
   Vector3d cg0 = Vector3d::Zero();         // the CG at the start (body axes are the global axes then)
+  // Point masses the body loads leave out (a tied slave's share: the slave
+  // is loaded itself): their total and first moment about the origin, at the start.
+  double unloaded_mass = 0;
+  Vector3d unloaded_first = Vector3d::Zero();
   bool fixed() const { return locked.translation == 7 && locked.rotation == 7; }
 };
 
@@ -244,6 +248,40 @@ const RigidBodyState& RigidBodies::body(size_t i) const { return impl_->bodies.a
 bool RigidBodies::translation_fixed(size_t i) const { return impl_->bodies.at(i).locked.translation == 7; }
 bool RigidBodies::translation_held(size_t i) const { return impl_->bodies.at(i).locked.translation != 0; }
 
+void RigidBodies::add_point_mass(size_t i, const double at[3], double m, double rotary, bool loaded) {
+  Body& b = impl_->bodies.at(i);
+  if (!loaded) {
+    b.unloaded_mass += m;
+    b.unloaded_first += m * Vector3d(at[0], at[1], at[2]);
+  }
+  const double mass = b.state.mass + m;
+  const Vector3d p(at[0], at[1], at[2]), old_cg(b.state.cg[0], b.state.cg[1], b.state.cg[2]);
+  const Vector3d cg = (b.state.mass * old_cg + m * p) / mass;
+  // Parallel axes: each piece's inertia about the new centre. The body's axes
+  // are still the global axes, as before any step.
+  auto shifted = [](double piece, const Vector3d& d) {
+    return Matrix3d(piece * (d.squaredNorm() * Matrix3d::Identity() - d * d.transpose()));
+  };
+  const Matrix3d inertia = b.rotation.inertia_body + shifted(b.state.mass, old_cg - cg) + shifted(m, p - cg) +
+                           rotary * Matrix3d::Identity();
+  b.rotation.inertia_body = invertible_inertia(inertia, mass);
+  b.rotation.inverse_body = b.rotation.inertia_body.inverse();
+  b.state.mass = mass;
+  for (int k = 0; k < 3; ++k) b.state.cg[k] = cg(k);
+  for (Vector3d& l : b.local) l += old_cg - cg;  // the nodes' offsets from the new centre
+  b.cg0 = cg;
+  store_state(b);
+}
+
+void RigidBodies::adopt_node(size_t i, uint32_t row, const NodalArrays& nodes) {
+  Body& b = impl_->bodies.at(i);
+  const double rotary = row < nodes.rotary.size() ? nodes.rotary[row] : 0.0;
+  add_point_mass(i, &nodes.x[3 * size_t(row)], nodes.mass[row], rotary);
+  b.state.nodes.push_back(row);
+  b.local.push_back(node_vector(nodes.x, row) - Vector3d(b.state.cg[0], b.state.cg[1], b.state.cg[2]));
+  impl_->slave[row] = 1;
+}
+
 void RigidBodies::initialise(NodalArrays& nodes) {
   impl_->dt_prev = 0;  // the velocities given are v^0: the next kick is a half step
   for (Body& b : impl_->bodies) {
@@ -303,8 +341,13 @@ double RigidBodies::update(NodalArrays& nodes, double dt, const double* base_acc
     Vector3d cg(b.state.cg[0], b.state.cg[1], b.state.cg[2]);
     Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
     Vector3d body_load = Vector3d::Zero();
-    if (base_acceleration && i < impl_->loaded.size() && impl_->loaded[i])
-      body_load = -b.state.mass * Vector3d(base_acceleration[0], base_acceleration[1], base_acceleration[2]);
+    if (base_acceleration && i < impl_->loaded.size() && impl_->loaded[i]) {
+      const Vector3d a(base_acceleration[0], base_acceleration[1], base_acceleration[2]);
+      body_load = -(b.state.mass - b.unloaded_mass) * a;
+      // The unloaded masses' load taken back where they sit: its moment about
+      // the CG (whose work over a turn is not counted in the load's work).
+      if (b.unloaded_mass > 0) moment -= (b.rotation.rotation() * (b.unloaded_first - b.unloaded_mass * b.cg0)).cross(-a);
+    }
     force += body_load;
     if (settle && settle->relief)
       force += b.state.mass * Vector3d(settle->relief[0], settle->relief[1], settle->relief[2]);

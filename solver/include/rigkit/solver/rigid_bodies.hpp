@@ -61,6 +61,14 @@ class RigidBodies {
 
   size_t size() const;
   const std::vector<uint8_t>& is_slave() const;  // 1 per node
+  // Makes node `row` a slave of body i before the first step, its mass
+  // (and rotary inertia) joining the body's mass, centre and inertia: a
+  // constraint tie's slave on the body's segments. Call initialise() after.
+  void adopt_node(size_t i, uint32_t row, const NodalArrays& nodes);
+  // Adds a point mass m at p (global) to body i before the first step;
+  // `loaded` false: the body loads (gravity) leave it out, since what it
+  // stands for is loaded elsewhere (a tied slave's share of its mass).
+  void add_point_mass(size_t i, const double p[3], double m, double rotary = 0, bool loaded = true);
   // Initial velocities of the bodies from their nodes' (after *INITIAL_VELOCITY*).
   void initialise(NodalArrays& nodes);
   // Every body at rest where it stands (kinetic damping); its nodes keep the
