@@ -355,6 +355,7 @@ py::dict result_dict(const Deck& deck, const solver::RunResult& r) {
   d["settle_ramped"] = r.settle_ramped;
   d["settle_external_work"] = r.settle_external_work;
   d["settle_relief_force"] = std::vector<double>(r.settle_relief_force, r.settle_relief_force + 3);
+  d["settle_relief_withheld"] = r.settle_relief_withheld;
   d["peak_node_speed"] = r.peak_node_speed;
   d["peak_node_id"] = r.peak_node_id;
   d["peak_node_part"] = r.peak_node_part;

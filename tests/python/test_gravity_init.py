@@ -457,6 +457,11 @@ def test_kinetic_damping_settles_the_rigid_block_from_the_cli(tmp_path):
     report = json.loads(p.stdout)
     assert report["passed"] and report["converged"] and report["method"] == "kinetic"
     assert any(a.startswith("kinetic damping") for a in report["settle"]["approximations"])
+    # Its springs to fixed feet hold it: the default relief is left out, and
+    # the report says so rather than that it held nothing.
+    assert report["settle"]["hold"] == "driving" and report["settle"]["relief_withheld"]
+    assert "inertia relief (driving): not applied, since the model is held where it is: " in \
+        (tmp_path / "out" / "settle.txt").read_text()
     nodes = rigkit.Deck.load(str(tmp_path / "out" / "nodesin.k")).nodes
     z = {int(i): float(x[2]) for i, x in zip(nodes.ids, np.asarray(nodes.xyz).reshape(-1, 3))}
     assert 0.5 - np.mean([z[n] for n in (1, 2, 3, 4)]) == pytest.approx(SAG_BLOCK, rel=0.005)

@@ -125,3 +125,4 @@ def test_a_model_its_supports_hold_gets_no_relief(tmp_path):
                for a in result.approximations), result.approximations
     assert not any(a.startswith("settling with inertia relief") for a in result.approximations)
     assert tuple(result.settle_relief_force) == (0.0, 0.0, 0.0)
+    assert result.settle_relief_withheld  # the supports that hold it, named for the report

@@ -440,6 +440,7 @@ def report_dict(r: GravityInitResult) -> dict:
         "settle": {"cycles": s.relaxation_cycles, "pseudo_time": s.relaxation_time, "wall_seconds": s.wall_seconds,
                    "ramped": s.settle_ramped, "damping": r.damping, "external_work": s.settle_external_work,
                    "hold": r.hold, "relief_force": list(s.settle_relief_force),
+                   "relief_withheld": s.settle_relief_withheld,
                    "body_acceleration": list(s.body_acceleration), "mass": s.total_mass, "free_mass": s.free_mass, "weight": weight,
                    "relaxation": {k: np.asarray(v).tolist() for k, v in s.relaxation.items()},
                    "approximations": s.approximations},
@@ -530,7 +531,9 @@ def report_text(r: GravityInitResult, d: dict | None = None) -> str:
              f"{'converged' if r.converged else 'NOT converged'}, {s['wall_seconds']:.1f} s wall",
              f"mass {s['mass']:.6g}, of it free to move {s['free_mass'] if s['free_mass'] is not None else s['mass']:.6g} "
              f"(weight {s['weight']:.6g}; units: {r.units}); work of the loads {s['external_work']:.6g}"]
-    if r.hold != "none":
+    if r.hold != "none" and s["relief_withheld"]:
+        lines.append(f"inertia relief ({r.hold}): not applied, since the model is held where it is: {s['relief_withheld']}")
+    elif r.hold != "none":
         held = float(np.linalg.norm(s["relief_force"]))
         lines.append(f"inertia relief ({r.hold}): at the end it held {held:.4g} along the road"
                      + (f" ({held / s['weight']:.3g} of the weight)" if s["weight"] else "")

@@ -108,6 +108,7 @@ class RunResult:
     settle_ramped: bool = False       # body loads were ramped in while settling
     settle_external_work: float = 0.0  # work the loads did while settling
     settle_relief_force: tuple = (0.0, 0.0, 0.0)  # inertia relief: the net force along the road it cancelled at the end
+    settle_relief_withheld: str = ""  # inertia relief asked for and not applied: the supports that hold the model
     peak_node_speed: float = 0.0      # fastest node of the transient (of the settle when only the settle ran)
     peak_node_id: int = 0             # that node, its first part (0: none) and when it was that fast
     peak_node_part: int = 0
@@ -156,6 +157,7 @@ class RunResult:
             settle_ramped=bool(d.get("settle_ramped", False)),
             settle_external_work=float(d.get("settle_external_work", 0.0)),
             settle_relief_force=tuple(float(f) for f in d.get("settle_relief_force", (0.0, 0.0, 0.0))),
+            settle_relief_withheld=str(d.get("settle_relief_withheld", "")),
             peak_node_speed=float(d.get("peak_node_speed", 0.0)), settled=dict(d.get("settled", {})),
             peak_node_id=int(d.get("peak_node_id", 0)), peak_node_part=int(d.get("peak_node_part", 0)),
             peak_node_time=float(d.get("peak_node_time", 0.0)),

@@ -434,6 +434,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       // and would have their reactions cancelled by one.
       if (const std::string held = structural_support(model, constraints, couplings.rigid, joints); !held.empty()) {
         co.inertia_relief = false;
+        result.settle_relief_withheld = held;
         result.approximations.push_back("settling: no inertia relief, since the model is held where it is: " + held);
       }
     }
@@ -458,6 +459,7 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
       result.relaxation_converged = false;
       window = window_residual = 0;
       window_start = sim.time();
+      const double relax_start = opt.settle_force_tolerance > 0 ? sim.time() : 0.0;  // see the window below
       while (ok) {
         co.damping = damped && !kinetic ? 2 * opt.damped_settle_fraction * sim.frequency_estimate() : 0;
         co.measure_residual = (sim.cycles() + 1) % controls.nrcyck == 0;
@@ -481,6 +483,11 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
         // a turning point, 3 % off its static sag), but at most a quarter of
         // the settle so far: the estimate goes to 0 at rest where nothing but
         // an initial stress loads the model (its internal force vanishes).
+        // With a force tolerance a finish stage counts from its own start
+        // (from rest, at the deck's own masses, its 20,000 cycles were a fifth
+        // of the 45-ft vehicle's period estimate, so its window never
+        // closed): a swing in any phase has either kinetic energy or an
+        // out-of-balance force, and the window must be clear of both.
         window = std::max(window, sim.distortional_kinetic());
         const double ratio = peak > 0 ? window / peak : 0;
         if (sim.cycles() % controls.nrcyck == 0) {
@@ -497,7 +504,8 @@ RunResult run(const Deck& deck, const RunOptions& opt) {
           // energy: a swing passes through balance twice a period.
           window_residual = std::max(window_residual, sample.residual);
           const double omega = sim.frequency_estimate();
-          const double period = std::min(omega > 0 ? 2 * std::numbers::pi / omega : 0.0, 0.25 * sim.time());
+          const double period =
+              std::min(omega > 0 ? 2 * std::numbers::pi / omega : 0.0, 0.25 * (sim.time() - relax_start));
           if (sim.time() - window_start >= period) {
             // Not before a ramp is complete: the loads are still changing.
             // With a force tolerance the out-of-balance force must be small

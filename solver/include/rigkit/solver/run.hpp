@@ -257,6 +257,7 @@ struct RunResult {
   SettledState settled;                      // RunOptions::capture_state
   double settle_external_work = 0;           // work the loads did while settling
   double settle_relief_force[3] = {0, 0, 0}; // settle_relief: the net force along the road it cancelled at the end
+  std::string settle_relief_withheld;         // settle_relief asked for but not applied: why (the supports that hold the model)
   double body_acceleration[3] = {0, 0, 0};   // the body loads' base acceleration at the end of the run (settle_only: the transient's at t = 0)
   double peak_node_speed = 0;                // fastest node of the transient (of the settle with settle_only)
   int64_t peak_node_id = 0, peak_node_part = 0;  // that node and its first part (0: none)
