@@ -469,3 +469,41 @@ TEST_CASE("rigid: an *ELEMENT_INERTIA on a body's node adds its full tensor", "[
   // Sums of a few products: 1e-14 absolute on O(1) entries.
   CHECK((inertia_of(b) - expected).cwiseAbs().maxCoeff() < 1e-14);
 }
+
+TEST_CASE("a node a tie hands to a rigid body, or a point mass added to it, moves its mass, centre and inertia as if the body had it from the start",
+          "[rigid]") {
+  // Four nodes of a nodal rigid body with masses 1..4 and a fifth node of
+  // mass 5 off their plane: the body built of all five is the reference.
+  // Parallel axes and sums of a few products: 1e-12 on O(10) entries.
+  auto deck_text = [](const char* members) {
+    return std::string("*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n2, 1.0, 0.0, 0.0\n3, 0.0, 1.0, 0.0\n"
+                       "4, 0.0, 0.0, 1.0\n5, 0.7, 0.4, -0.9\n*SET_NODE_LIST\n7\n") +
+           members + "\n*CONSTRAINED_NODAL_RIGID_BODY\n10, 0, 7\n*END\n";
+  };
+  auto built = [&](const char* members, Deck& deck, ResolvedModel& model, NodalArrays& nodes) {
+    deck = Deck::parse(deck_text(members), "cnrb.k");
+    model = resolve(deck);
+    nodes = nodal_arrays_for(model);
+    for (size_t i = 0; i < nodes.mass.size(); ++i) nodes.mass[i] = double(model.nodes.id[i]);
+    nodes.rotary[4] = 0.25;
+    return RigidBodies::build(deck, model, nodes, parts_of_nodes(model));
+  };
+  Deck deck_all, deck_four;
+  ResolvedModel model_all, model_four;
+  NodalArrays nodes_all, nodes_four;
+  const RigidBodies all = built("1, 2, 3, 4, 5", deck_all, model_all, nodes_all);
+  RigidBodies adopted = built("1, 2, 3, 4", deck_four, model_four, nodes_four);
+  RigidBodies added = built("1, 2, 3, 4", deck_four, model_four, nodes_four);
+  const uint32_t fifth = 4;
+  REQUIRE(model_four.nodes.id[fifth] == 5);
+  adopted.adopt_node(0, fifth, nodes_four);
+  added.add_point_mass(0, &nodes_four.x[3 * fifth], 5.0, 0.25);
+  CHECK(adopted.is_slave()[fifth] == 1);
+  CHECK(added.is_slave()[fifth] == 0);
+  for (const RigidBodies* b : {&adopted, &added}) {
+    CHECK(b->body(0).mass == Approx(all.body(0).mass).epsilon(1e-14));
+    for (int k = 0; k < 3; ++k) CHECK(b->body(0).cg[k] == Approx(all.body(0).cg[k]).margin(1e-14));
+    CHECK((inertia_of(b->body(0)) - inertia_of(all.body(0))).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  CHECK(adopted.body(0).nodes.size() == 5);
+}
