@@ -89,7 +89,11 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
       if (masters_turn) {
         t.rotation = true;
         ++rotation_ties_;
-        for (int a = 0; a < 4; ++a) nodes.rotary[t.master[a]] += t.weight[a] * nodes.rotary[r];
+        for (int a = 0; a < 4; ++a) {
+          nodes.rotary[t.master[a]] += t.weight[a] * nodes.rotary[r];
+          if (t.weight[a] > 0 && rigid_body[t.master[a]] >= 0)
+            masses_for_bodies_.push_back({rigid_body[t.master[a]], t.master[a], 0.0, t.weight[a] * nodes.rotary[r]});
+        }
       }
     }
     ties_.push_back(t);

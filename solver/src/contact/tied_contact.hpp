@@ -40,11 +40,12 @@ struct TieReport {
   std::vector<int64_t> untied_nodes;  // node IDs (the first few)
 };
 
-// Mass a tie moved onto a master node of a rigid body.
+// Mass (or rotary inertia) a tie moved onto a master node of a rigid body.
 struct MassForBody {
   int32_t body;
   uint32_t node;  // the master node's row: where the mass sits
   double mass;
+  double rotary = 0;
 };
 
 class TiedInterface {

@@ -141,7 +141,7 @@ void tie_onto_rigid_bodies(const Contacts& contacts, Model& model, RigidBodies& 
   double shared = 0;
   for (const MassForBody& s : shares) {
     // The slave is loaded on its own mass and the tie carries that load over.
-    rigid.add_point_mass(size_t(s.body), &model.nodes.x[3 * size_t(s.node)], s.mass, 0.0, false);
+    rigid.add_point_mass(size_t(s.body), &model.nodes.x[3 * size_t(s.node)], s.mass, s.rotary, false);
     shared += s.mass;
   }
   rigid.initialise(model.nodes);
