@@ -52,17 +52,6 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
       if (b < 0) ++deformable;
       else if (b != body) body = b, ++bodies;
     }
-    if (constraint() && bodies == 1 && deformable == 0) {
-      // A segment on one body moves rigidly, so the slave does too: the body
-      // takes it as one of its own nodes, mass and all.
-      if (c.tie == TieForm::Constraint) {  // onto the segment, as a tie would put it
-        report_.largest_projection = std::max(report_.largest_projection, hit.distance);
-        for (int d = 0; d < 3; ++d) nodes.x[3 * size_t(r) + size_t(d)] = nodes.x0[3 * size_t(r) + size_t(d)] = hit.point[d];
-      }
-      for_bodies_.emplace_back(r, body);
-      ++report_.tied;
-      continue;
-    }
     for (int d = 0; d < 3; ++d) t.offset[d] = p[d] - hit.point[d];
     t.stiffness = std::min(s.stiffness[i], m.stiffness[size_t(seg)]);
     if (c.tie == TieForm::Constraint) {
@@ -73,6 +62,13 @@ TiedInterface::TiedInterface(const ContactDefinition& c, ContactSides sides, Nod
         nodes.x0[3 * size_t(r) + size_t(d)] = hit.point[d];
         t.offset[d] = 0;
       }
+    }
+    if (constraint() && bodies == 1 && deformable == 0) {
+      // A segment on one body moves rigidly, so the slave does too: the body
+      // takes it as one of its own nodes, mass and all.
+      for_bodies_.emplace_back(r, body);
+      ++report_.tied;
+      continue;
     }
     if (constraint())
       for (int a = 0; a < 4; ++a) {

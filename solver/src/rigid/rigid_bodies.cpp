@@ -250,12 +250,12 @@ bool RigidBodies::translation_held(size_t i) const { return impl_->bodies.at(i).
 
 void RigidBodies::add_point_mass(size_t i, const double at[3], double m, double rotary, bool loaded) {
   Body& b = impl_->bodies.at(i);
+  const Vector3d p(at[0], at[1], at[2]), old_cg(b.state.cg[0], b.state.cg[1], b.state.cg[2]);
   if (!loaded) {
     b.unloaded_mass += m;
-    b.unloaded_first += m * Vector3d(at[0], at[1], at[2]);
+    b.unloaded_first += m * p;
   }
   const double mass = b.state.mass + m;
-  const Vector3d p(at[0], at[1], at[2]), old_cg(b.state.cg[0], b.state.cg[1], b.state.cg[2]);
   const Vector3d cg = (b.state.mass * old_cg + m * p) / mass;
   // Parallel axes: each piece's inertia about the new centre. The body's axes
   // are still the global axes, as before any step.
@@ -278,7 +278,7 @@ void RigidBodies::adopt_node(size_t i, uint32_t row, const NodalArrays& nodes) {
   const double rotary = row < nodes.rotary.size() ? nodes.rotary[row] : 0.0;
   add_point_mass(i, &nodes.x[3 * size_t(row)], nodes.mass[row], rotary);
   b.state.nodes.push_back(row);
-  b.local.push_back(node_vector(nodes.x, row) - Vector3d(b.state.cg[0], b.state.cg[1], b.state.cg[2]));
+  b.local.push_back(node_vector(nodes.x, row) - b.cg0);  // cg0: the centre add_point_mass just set
   impl_->slave[row] = 1;
 }
 
